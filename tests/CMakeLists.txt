@@ -1,0 +1,24 @@
+include(GoogleTest)
+find_package(GTest REQUIRED)
+
+# one test executable per *_test.cpp, so a broken file never blocks the others;
+# every test in a folder carries that folder's ctest label
+function(ambient_test_folder folder label)
+  file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
+  foreach(source ${test_sources})
+    get_filename_component(name ${source} NAME_WE)
+    add_executable(${name} ${source})
+    ambient_warnings(${name})
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+    target_compile_definitions(${name} PRIVATE
+      AMBIENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AMBIENT_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  endforeach()
+endfunction()
+
+ambient_test_folder(unit unit ambient_viz ambient_scene ambient_sim ambient_image)
+ambient_test_folder(render render ambient_render ambient_viz ambient_image)
+ambient_test_folder(video video ambient_output ambient_image PkgConfig::LIBAV)
+
+include(golden/golden.cmake)
