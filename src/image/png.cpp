@@ -1,0 +1,124 @@
+// PNG write (libpng's low-level API, for control over compression) and read (the simplified
+// API, which converts every colour type to RGBA8).
+#include "image/png.h"
+
+#include <png.h>
+
+#include <cerrno>
+#include <csetjmp>
+#include <cstdio>
+#include <cstring>
+#include <vector>
+
+#include "image/atomic_file.h"
+
+namespace ambient::image {
+namespace {
+
+constexpr size_t kMessageSize = 256;
+
+// libpng reports errors by longjmp; keep the message, then jump back to writeRows
+void onPngError(png_structp png, png_const_charp message) {
+  auto* buffer = static_cast<char*>(png_get_error_ptr(png));
+  std::snprintf(buffer, kMessageSize, "%s", message);
+  png_longjmp(png, 1);
+}
+
+void onPngWarning(png_structp, png_const_charp) {}
+
+bool everyAlphaOpaque(const Image& image) {
+  const size_t n = image.rgba.size();
+  for (size_t i = 3; i < n; i += 4) {
+    if (image.rgba[i] != 255) return false;
+  }
+  return true;
+}
+
+// the setjmp frame: only trivially destructible locals here, because longjmp skips destructors.
+// returns false with `message` filled on failure.
+bool writeRows(std::FILE* file, const Image& image, png_bytep* rows, PngLevel level, bool opaque,
+               char* message) {
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, message, onPngError, onPngWarning);
+  if (png == nullptr) {
+    std::snprintf(message, kMessageSize, "out of memory");
+    return false;
+  }
+  png_infop info = png_create_info_struct(png);
+  if (info == nullptr || setjmp(png_jmpbuf(png)) != 0) {
+    if (info == nullptr) std::snprintf(message, kMessageSize, "out of memory");
+    png_destroy_write_struct(&png, &info);
+    return false;
+  }
+  png_init_io(png, file);
+
+  // compression: level 1 without filters is where the time goes (the filter search), see design
+  if (level == PngLevel::Fast) {
+    png_set_compression_level(png, 1);
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
+  } else {
+    png_set_compression_level(png, 9);
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_ALL_FILTERS);
+  }
+
+  // an opaque image is stored as RGB: the filler call strips the 4th byte of each input pixel
+  const int colour = opaque ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_RGBA;
+  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width),
+               static_cast<png_uint_32>(image.height), 8, colour, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_BASE, PNG_FILTER_TYPE_BASE);
+  png_write_info(png, info);
+  if (opaque) png_set_filler(png, 0, PNG_FILLER_AFTER);
+  png_write_image(png, rows);
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  return true;
+}
+
+}  // namespace
+
+void writePng(const Image& image, const std::string& path, PngLevel level) {
+  if (image.empty() || image.rgba.size() != static_cast<size_t>(image.width) * image.height * 4) {
+    throw ImageError("cannot write '" + path + "': empty or inconsistent image");
+  }
+
+  // row pointers into the image (libpng wants non-const pointers but only reads them)
+  std::vector<png_bytep> rows(static_cast<size_t>(image.height));
+  for (int y = 0; y < image.height; ++y) {
+    rows[static_cast<size_t>(y)] = const_cast<png_bytep>(image.pixel(0, y));
+  }
+
+  // encode into the temporary file; the destructor of `temp` removes it on every error path
+  TempFile temp(path);
+  std::FILE* file = std::fopen(temp.path().c_str(), "wb");
+  if (file == nullptr) {
+    throw ImageError("cannot write '" + path + "': " + std::strerror(errno));
+  }
+  char message[kMessageSize] = "";
+  const bool ok = writeRows(file, image, rows.data(), level, everyAlphaOpaque(image), message);
+  const bool closed = std::fclose(file) == 0;
+  if (!ok) throw ImageError("cannot write '" + path + "': " + message);
+  if (!closed) throw ImageError("cannot write '" + path + "': " + std::strerror(errno));
+
+  temp.commit();  // throws ImageError naming both paths
+}
+
+Image readPng(const std::string& path) {
+  // the simplified API does the colour-type, bit-depth and palette conversions for us
+  png_image info;
+  std::memset(&info, 0, sizeof info);
+  info.version = PNG_IMAGE_VERSION;
+  if (png_image_begin_read_from_file(&info, path.c_str()) == 0) {
+    const std::string why = info.message;
+    png_image_free(&info);
+    throw ImageError("cannot read PNG '" + path + "': " + why);
+  }
+  info.format = PNG_FORMAT_RGBA;
+  Image image(static_cast<int>(info.width), static_cast<int>(info.height));
+  if (png_image_finish_read(&info, nullptr, image.rgba.data(), 0, nullptr) == 0) {
+    const std::string why = info.message;
+    png_image_free(&info);
+    throw ImageError("cannot read PNG '" + path + "': " + why);
+  }
+  return image;
+}
+
+}  // namespace ambient::image
