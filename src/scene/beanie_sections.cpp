@@ -1,0 +1,72 @@
+// [platform] and [[beanie]]: the beanie-on-a-platform system (thesis Ch. 3, 4).
+#include "scene/sections.h"
+
+namespace ambient::scene {
+namespace {
+
+sim::PlatformDrive driveFrom(const std::string& name) {
+  if (name == "servo") return sim::PlatformDrive::Servo;
+  if (name == "holonomic") return sim::PlatformDrive::Holonomic;
+  if (name == "accel") return sim::PlatformDrive::Accel;
+  if (name == "tethered") return sim::PlatformDrive::Tethered;
+  return sim::PlatformDrive::Free;
+}
+
+void readBeanie(Section& s, sim::BeanieParams& p, sim::BeanieStart& q) {
+  // masses and inertias must be positive, the spring non-negative
+  p.m = s.number("m", p.m, Range::Positive);
+  p.B = s.number("B", p.B, Range::Positive);
+  p.C = s.number("C", p.C, Range::Positive);
+  p.a = s.number("a", p.a, Range::NonNegative);
+  p.k = s.number("k", p.k, Range::NonNegative);
+  // initial state relative to the platform
+  q.x = s.number("x", q.x);
+  q.y = s.number("y", q.y);
+  q.theta = s.number("theta", q.theta);
+  q.phi = s.number("phi", q.phi);
+  q.xd = s.number("xd", q.xd);
+  q.yd = s.number("yd", q.yd);
+  q.thetad = s.number("thetad", q.thetad);
+  q.phid = s.number("phid", q.phid);
+}
+
+}  // namespace
+
+void readBeanieSystem(Section& top, SceneSpec& spec) {
+  sim::BeanieSystemSpec& bs = spec.beanie;
+
+  // [[beanie]]: at least one
+  std::vector<Section> beanies = top.tables("beanie");
+  if (beanies.empty())
+    throw SceneError(top.where("beanie") + ": a beanie scene needs at least one [[beanie]] section");
+  for (Section& b : beanies) {
+    sim::BeanieParams p;
+    sim::BeanieStart q;
+    readBeanie(b, p, q);
+    bs.beanies.push_back(p);
+    bs.starts.push_back(q);
+    spec.view.palette.push_back(b.color("color", Rgba{-1, -1, -1, -1}));
+    spec.view.labels.push_back(b.text("label", ""));
+    b.finish();
+  }
+
+  // [platform]
+  Section s = top.table("platform");
+  sim::PlatformParams& p = bs.platform;
+  p.M = s.number("M", p.M, Range::Positive);
+  p.drive = driveFrom(
+      s.choice("drive", "free", {"free", "servo", "holonomic", "accel", "tethered"}));
+  p.amplitude = s.number("amplitude", p.amplitude, Range::NonNegative);
+  p.omega = s.number("omega", p.omega, Range::Positive);
+  const int n = static_cast<int>(bs.beanies.size());
+  p.target = s.integer("target", 1, 1, n) - 1;
+  p.K = s.number("K", p.K, Range::NonNegative);
+  p.c = s.number("c", p.c, Range::NonNegative);
+  p.x = s.number("x", p.x);
+  p.y = s.number("y", p.y);
+  p.xd = s.number("xd", p.xd);
+  p.yd = s.number("yd", p.yd);
+  s.finish();
+}
+
+}  // namespace ambient::scene

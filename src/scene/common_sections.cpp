@@ -1,0 +1,96 @@
+// [scene], [simulate], [render], [view]: the sections every system shares.
+#include <algorithm>
+#include <cmath>
+
+#include "scene/sections.h"
+
+namespace ambient::scene {
+
+void readScene(Section& top, SceneSpec& spec) {
+  // [scene] picks the system, which decides the other sections
+  Section s = top.table("scene");
+  if (!s.present()) throw SceneError(top.where("scene") + ": missing [scene] section (with system = \"beanie\" or \"vortex\")");
+  spec.title = s.text("title", "");
+  s.known({"description"});
+  const std::string system = s.choice("system", "beanie", {"beanie", "vortex"});
+  s.finish();
+  spec.system = system == "vortex" ? SystemKind::Vortex : SystemKind::Beanie;
+
+  if (spec.system == SystemKind::Beanie) readBeanieSystem(top, spec);
+  else readVortexSystem(top, spec);
+  readSimulate(top, spec);
+  readRender(top, spec);
+  readView(top, spec);
+  readSweep(top, spec);
+  readFigure(top, spec);
+}
+
+void readSimulate(Section& top, SceneSpec& spec) {
+  Section s = top.table("simulate");
+  SimulateSpec& sim = spec.simulate;
+  sim.t_end = s.number("t_end", sim.t_end, Range::Positive);
+  sim.rtol = s.number("rtol", sim.rtol, Range::Positive);
+  sim.atol = s.number("atol", sim.atol, Range::Positive);
+  if (sim.rtol >= 1) s.fail("rtol", "'rtol' in [simulate] must be < 1 (got " + std::to_string(sim.rtol) + ")");
+  s.finish();
+}
+
+void readRender(Section& top, SceneSpec& spec) {
+  Section s = top.table("render");
+  RenderSpec& r = spec.render;
+  r.width = s.integer("width", r.width, 16, 8192);
+  r.height = s.integer("height", r.height, 16, 8192);
+  r.fps = s.number("fps", r.fps, Range::Positive);
+  if (r.fps > 240) s.fail("fps", "'fps' in [render] must be at most 240");
+  r.duration = s.number("duration", r.duration, Range::NonNegative);
+  r.at = s.optionalNumber("at", Range::NonNegative);
+  r.crf = s.integer("crf", r.crf, 0, 51);
+  r.preset = s.choice("preset", r.preset,
+                      {"ultrafast", "superfast", "veryfast", "faster", "fast", "medium", "slow",
+                       "slower", "veryslow"});
+  r.msaa = s.integer("msaa", r.msaa, 0, 16);
+  r.png = s.choice("png", r.png, {"fast", "small"});
+  r.scale = s.number("scale", r.scale, Range::Positive);
+  s.finish();
+}
+
+void readView(Section& top, SceneSpec& spec) {
+  Section s = top.table("view");
+  ViewSpec& v = spec.view;
+  v.frame = s.choice("frame", v.frame, {"world", "platform", "body"});
+  v.camera = s.choice("camera", v.camera, {"fit", "follow", "fixed"});
+  if (s.has("center")) {
+    const std::vector<double> c = s.numbers("center", 2, 2);
+    v.center_x = c[0];
+    v.center_y = c[1];
+  }
+  v.span = s.number("span", v.span, Range::NonNegative);
+  v.layers = s.texts("layers");
+  const std::vector<std::string> allowed =
+      spec.system == SystemKind::Beanie
+          ? std::vector<std::string>{"platform", "trail", "ghosts", "beanie", "overlay"}
+          : std::vector<std::string>{"flow", "streamlines", "trails", "vortices", "body", "path",
+                                     "colorbar", "overlay"};
+  for (const std::string& layer : v.layers) {
+    if (std::find(allowed.begin(), allowed.end(), layer) != allowed.end()) continue;
+    const std::string hint = suggestKey(layer, allowed);
+    std::string list;
+    for (const auto& a : allowed) list += " " + a;
+    s.fail("layers", "unknown layer '" + layer + "' in [view] layers" +
+                         (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
+                         "; layers of this system:" + list);
+  }
+  v.trail = s.number("trail", v.trail, Range::NonNegative);
+  v.ghosts = s.integer("ghosts", v.ghosts, 0, 1000);
+  v.ghost_interval = s.number("ghost_interval", v.ghost_interval, Range::Positive);
+  v.overlay = s.boolean("overlay", v.overlay);
+  v.background = s.color("background", v.background);
+  v.platform = s.color("platform", v.platform);
+  v.arrows_x = s.integer("arrows_x", v.arrows_x, 0, 400);
+  v.arrows_y = s.integer("arrows_y", v.arrows_y, 0, 400);
+  v.arrow_speed_color = s.boolean("arrow_speed_color", v.arrow_speed_color);
+  v.streamlines = s.boolean("streamlines", v.streamlines);
+  s.finish();
+}
+
+}  // namespace ambient::scene

@@ -1,0 +1,124 @@
+// Scene files: parse with toml++, apply --set overrides, dispatch to the section readers.
+#include "scene/load_scene.h"
+
+#include <fstream>
+#include <sstream>
+
+#include "scene/sections.h"
+#include "scene/toml_section.h"
+
+namespace ambient::scene {
+
+struct SceneDocument::Impl {
+  std::string path;
+  toml::table root;
+};
+
+namespace {
+
+// A --set value is TOML ("2.5", "true", "[0, 1]", "\"servo\""); a bare word is a string.
+void assignValue(toml::table& t, const std::string& key, const std::string& text) {
+  try {
+    toml::table parsed = toml::parse("v = " + text);
+    if (toml::node* n = parsed.get("v")) {
+      n->visit([&](auto&& x) { t.insert_or_assign(key, x); });
+      return;
+    }
+  } catch (const toml::parse_error&) {
+  }
+  t.insert_or_assign(key, text);
+}
+
+std::vector<std::string> splitDots(const std::string& key) {
+  std::vector<std::string> parts;
+  std::stringstream s(key);
+  for (std::string p; std::getline(s, p, '.');) parts.push_back(p);
+  return parts;
+}
+
+bool isIndex(const std::string& s) {
+  return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
+}
+
+// puts one override into the document; returns its dotted key for error locations
+std::string applyOverride(toml::table& root, const std::string& option) {
+  const std::string where = "--set " + option;
+  const size_t eq = option.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw SceneError(where + ": expected key=value (e.g. platform.M=2.5)");
+  const std::vector<std::string> parts = splitDots(option.substr(0, eq));
+  if (parts.size() < 2)
+    throw SceneError(where + ": the key needs a section, e.g. platform.M or beanie.1.phi");
+  // walk the sections; [[array]] entries are numbered from 1
+  toml::table* t = &root;
+  std::string dotted;
+  for (size_t i = 0; i + 1 < parts.size(); ++i) {
+    const std::string& p = parts[i];
+    if (p.empty()) throw SceneError(where + ": empty key component");
+    toml::node* n = t->get(p);
+    if (n && n->is_array_of_tables()) {
+      if (i + 2 >= parts.size() || !isIndex(parts[i + 1]))
+        throw SceneError(where + ": [[" + p + "]] is a list: give its number, e.g. " + p +
+                         ".1." + parts.back());
+      const size_t idx = std::stoul(parts[++i]);
+      toml::array& a = *n->as_array();
+      if (idx < 1 || idx > a.size())
+        throw SceneError(where + ": there is no [[" + p + "]] " + std::to_string(idx) +
+                         " (the scene has " + std::to_string(a.size()) + ")");
+      t = a.get(idx - 1)->as_table();
+      dotted += (dotted.empty() ? "" : ".") + p + "." + parts[i];
+      continue;
+    }
+    if (!n) n = t->insert_or_assign(p, toml::table{}).first->second.as_table();
+    if (!n->as_table()) throw SceneError(where + ": '" + p + "' is not a section");
+    t = n->as_table();
+    dotted += (dotted.empty() ? "" : ".") + p;
+  }
+  const std::string& key = parts.back();
+  assignValue(*t, key, option.substr(eq + 1));
+  return dotted + "." + key;
+}
+
+}  // namespace
+
+SceneDocument::SceneDocument(const std::string& path) : impl_(std::make_unique<Impl>()) {
+  impl_->path = path;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SceneError(path + ": cannot open scene file");
+  std::stringstream text;
+  text << in.rdbuf();
+  try {
+    impl_->root = toml::parse(text.str(), path);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream s;
+    s << path << ":" << e.source().begin.line << ":" << e.source().begin.column << ": "
+      << e.description();
+    throw SceneError(s.str());
+  }
+}
+
+SceneDocument::~SceneDocument() = default;
+SceneDocument::SceneDocument(SceneDocument&&) noexcept = default;
+const std::string& SceneDocument::path() const { return impl_->path; }
+
+SceneSpec SceneDocument::spec(const std::vector<std::string>& overrides) const {
+  // overrides go into a copy, remembering which keys they replaced
+  auto src = std::make_shared<SourceInfo>();
+  src->path = impl_->path;
+  toml::table root = impl_->root;
+  for (const std::string& o : overrides) src->overridden[applyOverride(root, o)] = "--set " + o;
+
+  Section top(src, &root, "", "the scene file");
+  SceneSpec spec;
+  spec.path = impl_->path;
+  spec.overrides = overrides;
+  readScene(top, spec);
+  top.finish();
+  return spec;
+}
+
+SceneSpec loadScene(const std::string& path, const std::vector<std::string>& overrides) {
+  return SceneDocument(path).spec(overrides);
+}
+
+}  // namespace ambient::scene

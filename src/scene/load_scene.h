@@ -1,0 +1,35 @@
+#pragma once
+// Loading scene files: parse, apply --set overrides, validate into a SceneSpec.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "scene/scene_error.h"
+#include "scene/scene_spec.h"
+
+namespace ambient::scene {
+
+// A parsed scene file, kept so that sweeps can build one spec per point cheaply.
+class SceneDocument {
+ public:
+  // Parses `path`. Throws SceneError ("path:line:col: ...") for unreadable or invalid TOML.
+  explicit SceneDocument(const std::string& path);
+  ~SceneDocument();
+  SceneDocument(SceneDocument&&) noexcept;
+
+  // Applies `overrides` ("section.key=value", "beanie.2.phi=0.5": [[arrays]] numbered from 1)
+  // on a copy of the document and validates it. Throws SceneError naming the file position or
+  // the --set option of the bad value.
+  SceneSpec spec(const std::vector<std::string>& overrides = {}) const;
+
+  const std::string& path() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// SceneDocument(path).spec(overrides)
+SceneSpec loadScene(const std::string& path, const std::vector<std::string>& overrides = {});
+
+}  // namespace ambient::scene

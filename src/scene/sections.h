@@ -1,0 +1,18 @@
+#pragma once
+// Section readers (internal to scene/): each fills its part of the SceneSpec and rejects
+// unknown keys. readScene dispatches on [scene] system.
+#include "scene/scene_spec.h"
+#include "scene/toml_section.h"
+
+namespace ambient::scene {
+
+void readScene(Section& top, SceneSpec& spec);
+void readBeanieSystem(Section& top, SceneSpec& spec);
+void readVortexSystem(Section& top, SceneSpec& spec);
+void readSimulate(Section& top, SceneSpec& spec);
+void readRender(Section& top, SceneSpec& spec);
+void readView(Section& top, SceneSpec& spec);
+void readSweep(Section& top, SceneSpec& spec);
+void readFigure(Section& top, SceneSpec& spec);
+
+}  // namespace ambient::scene

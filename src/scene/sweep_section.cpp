@@ -1,0 +1,59 @@
+// [sweep]: one parameter stepped over values, a metric per point (thesis Figs 3.5, 3.6, 4.3).
+#include <cmath>
+
+#include "scene/sections.h"
+
+namespace ambient::scene {
+namespace {
+
+// numpy-style linspace / logspace (base-10 exponents), end points included
+std::vector<double> spaced(Section& s, const std::string& key, bool log) {
+  const std::vector<double> v = s.numbers(key, 3, 3);
+  const double n = v[2];
+  if (n < 1 || n != std::floor(n) || n > 1e6)
+    s.fail(key, "the third entry of '" + key + "' is the number of points: a whole number >= 1");
+  std::vector<double> out;
+  const int count = static_cast<int>(n);
+  for (int i = 0; i < count; ++i) {
+    const double f = count == 1 ? 0.0 : static_cast<double>(i) / (count - 1);
+    const double x = v[0] + f * (v[1] - v[0]);
+    out.push_back(log ? std::pow(10.0, x) : x);
+  }
+  return out;
+}
+
+}  // namespace
+
+void readSweep(Section& top, SceneSpec& spec) {
+  Section s = top.table("sweep");
+  SweepSpec& w = spec.sweep;
+  w.present = s.present();
+  if (!w.present) return;
+  if (!s.has("parameter")) s.fail("parameter", "[sweep] needs 'parameter' (e.g. \"platform.omega\")");
+  w.parameter = s.text("parameter", "");
+  w.parameter_where = s.where("parameter");
+
+  // exactly one of linspace, logspace, values
+  const int given = s.has("linspace") + s.has("logspace") + s.has("values");
+  if (given != 1)
+    s.fail("parameter", "[sweep] needs exactly one of 'linspace = [a, b, n]', 'logspace = [a, b, n]' "
+                        "or 'values = [...]'");
+  if (s.has("linspace")) w.values = spaced(s, "linspace", false);
+  else if (s.has("logspace")) w.values = spaced(s, "logspace", true);
+  else w.values = s.numbers("values", 1);
+
+  // the metric and its options
+  w.metric = s.choice("metric", w.metric, {"mean_forward_speed", "asymptotic_headings"});
+  w.T = s.number("T", w.T, Range::Positive);
+  w.periods = s.integer("periods", w.periods, 1, 100000);
+  w.frame = s.choice("frame", w.frame, {"platform", "world"});
+  const int n = static_cast<int>(spec.beanie.beanies.size());
+  w.beanie = s.integer("beanie", w.beanie, 1, std::max(1, n));
+  w.tol = s.number("tol", w.tol, Range::Positive);
+  w.t_max = s.number("t_max", w.t_max, Range::Positive);
+  if (spec.system != SystemKind::Beanie)
+    s.fail("metric", "[sweep] metrics are defined for beanie scenes only");
+  s.finish();
+}
+
+}  // namespace ambient::scene

@@ -1,0 +1,113 @@
+// [body], [[vortex]], [ejection], [neighbour]: the cylinder in an ideal fluid (thesis Ch. 5).
+#include <cmath>
+
+#include "scene/sections.h"
+
+namespace ambient::scene {
+namespace {
+
+void readBody(Section& top, sim::CylinderParams& b) {
+  Section s = top.table("body");
+  b.R = s.number("R", b.R, Range::Positive);
+  // m defaults to the displaced fluid mass π R² (neutrally buoyant, ρ = 1)
+  b.m = s.number("m", M_PI * b.R * b.R, Range::Positive);
+  b.x = s.number("x", b.x);
+  b.y = s.number("y", b.y);
+  b.u = s.number("u", b.u);
+  b.v = s.number("v", b.v);
+  b.theta = s.number("theta", b.theta);
+  b.spin = s.number("spin", b.spin);
+  s.finish();
+}
+
+void readVortices(Section& top, const sim::CylinderParams& b, std::vector<sim::PointVortex>& out) {
+  // initial vortices must lie outside the body
+  for (Section& s : top.tables("vortex")) {
+    sim::PointVortex v;
+    v.x = s.number("x", 0);
+    v.y = s.number("y", 0);
+    v.kappa = s.number("kappa", 1);
+    s.known({"x", "y"});
+    if (std::hypot(v.x - b.x, v.y - b.y) <= b.R)
+      s.fail("x", s.label() + " at (" + std::to_string(v.x) + ", " + std::to_string(v.y) +
+                      ") lies inside the body (radius " + std::to_string(b.R) + ")");
+    s.finish();
+    out.push_back(v);
+  }
+}
+
+sim::EjectionController controllerFrom(const std::string& name) {
+  if (name == "fixed") return sim::EjectionController::Fixed;
+  if (name == "schedule") return sim::EjectionController::Schedule;
+  if (name == "pd") return sim::EjectionController::Pd;
+  if (name == "vector_pd") return sim::EjectionController::VectorPd;
+  return sim::EjectionController::None;
+}
+
+void readSchedule(Section& s, sim::EjectionSpec& e) {
+  // schedule = [{t = 1, gamma = 0.5, alpha = 0}, ...] in increasing t
+  for (Section& row : s.tables("schedule")) {
+    sim::ScheduledEjection j;
+    j.t = row.number("t", 0, Range::NonNegative);
+    j.gamma = row.number("gamma", 0);
+    j.alpha = row.number("alpha", 0);
+    row.finish();
+    if (!e.schedule.empty() && j.t <= e.schedule.back().t)
+      row.fail("t", "schedule times in [ejection] must increase");
+    e.schedule.push_back(j);
+  }
+  if (e.schedule.empty()) s.fail("schedule", "controller = \"schedule\" needs schedule = [{t, gamma, alpha}, ...]");
+}
+
+void readEjection(Section& top, sim::EjectionSpec& e) {
+  Section s = top.table("ejection");
+  if (!s.present()) return;
+  e.controller = controllerFrom(s.choice("controller", "fixed", {"none", "fixed", "schedule", "pd", "vector_pd"}));
+  e.interval = s.number("interval", e.interval, Range::Positive);
+  e.first = s.number("first", e.interval, Range::NonNegative);
+  e.count = s.integer("count", 1, 0, 100000);
+  e.delta_alpha = s.number("delta_alpha", e.delta_alpha, Range::Positive);
+  if (e.delta_alpha >= M_PI / 2) s.fail("delta_alpha", "'delta_alpha' in [ejection] must be below pi/2");
+  e.d = s.number("d", e.d, Range::Positive);
+  e.gamma = s.number("gamma", e.gamma);
+  e.alpha = s.number("alpha", e.alpha);
+  e.kp = s.number("kp", e.kp, Range::NonNegative);
+  e.kd = s.number("kd", e.kd, Range::NonNegative);
+  if (s.has("target")) {
+    const std::vector<double> t = s.numbers("target", 2, 2);
+    e.target_x = t[0];
+    e.target_y = t[1];
+  }
+  if (e.controller == sim::EjectionController::Schedule) readSchedule(s, e);
+  else s.known({"schedule"});
+  s.finish();
+}
+
+void readNeighbour(Section& top, const sim::CylinderParams& b, sim::NeighbourSpec& n) {
+  Section s = top.table("neighbour");
+  n.enabled = s.present();
+  if (!n.enabled) return;
+  n.x = s.number("x", n.x);
+  n.y = s.number("y", n.y);
+  n.impact_angle = s.number("impact_angle", n.impact_angle);
+  n.kappa = s.number("kappa", n.kappa);
+  n.delta_alpha = s.number("delta_alpha", n.delta_alpha, Range::Positive);
+  n.d = s.number("d", n.d, Range::Positive);
+  n.start_free_space = s.choice("start", "free_space", {"free_space", "rest"}) == "free_space";
+  if (std::hypot(n.x - b.x, n.y - b.y) < 2 * b.R + n.d)
+    s.fail("x", "the neighbour at (" + std::to_string(n.x) + ", " + std::to_string(n.y) +
+                    ") overlaps the body: it must be at least 2R + d from the centre");
+  s.finish();
+}
+
+}  // namespace
+
+void readVortexSystem(Section& top, SceneSpec& spec) {
+  sim::VortexSystemSpec& vs = spec.vortex;
+  readBody(top, vs.body);
+  readVortices(top, vs.body, vs.vortices);
+  readEjection(top, vs.ejection);
+  readNeighbour(top, vs.body, vs.neighbour);
+}
+
+}  // namespace ambient::scene

@@ -1,0 +1,231 @@
+// Beanies on a platform: plate, trails, ghosts, bodies, overlay.
+#include "viz/beanie_view.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "viz/shapes.h"
+#include "viz/style.h"
+
+namespace ambient::viz {
+
+BeanieSample sampleBeanies(const sim::BeanieSystem& system, double t, const Eigen::VectorXd& y) {
+  BeanieSample s;
+  s.t = t;
+  s.platform = system.platformPosition(y);
+  for (int i = 0; i < system.beanieCount(); ++i) s.beanies.push_back(system.beanie(y, i));
+  s.diag = system.diagnostics(t, y);
+  return s;
+}
+
+void BeanieExtents::add(const BeanieSample& s) {
+  for (const sim::BeaniePose& b : s.beanies) {
+    world.add(b.x + s.platform.x(), b.y + s.platform.y());
+    relative.add(b.x, b.y);
+  }
+}
+
+BeanieView::BeanieView(const scene::SceneSpec& spec, int width, int height)
+    : spec_(spec), width_(width), height_(height), platform_frame_(spec.view.frame == "platform") {
+  pt_ = scaleFor(height, spec.render.scale).px_per_pt;
+  // the largest wheel distance sets the size of every body (a = 0 still draws a body)
+  body_ = 0;
+  for (const sim::BeanieParams& b : spec.beanie.beanies) body_ = std::max(body_, b.a);
+  if (body_ <= 0) body_ = 1;
+  trails_.resize(spec.beanie.beanies.size());
+}
+
+bool BeanieView::layer(const char* name) const {
+  const auto& l = spec_.view.layers;
+  if (l.empty()) return std::string(name) != "ghosts" || spec_.view.ghosts > 0;
+  return std::find(l.begin(), l.end(), name) != l.end();
+}
+
+void BeanieView::setExtents(const BeanieExtents& extents) { extents_ = extents; }
+
+Eigen::Vector2d BeanieView::platformOffset(const Eigen::Vector2d& platform) const {
+  return platform_frame_ ? Eigen::Vector2d(0, 0) : platform;
+}
+
+Eigen::Vector2d BeanieView::toView(const BeanieSample& s, int i) const {
+  const sim::BeaniePose& b = s.beanies[i];
+  return Eigen::Vector2d(b.x, b.y) + platformOffset(s.platform);
+}
+
+void BeanieView::record(const BeanieSample& s) {
+  // trails in the view frame; ghosts every ghost_interval seconds
+  for (size_t i = 0; i < s.beanies.size(); ++i) {
+    const Eigen::Vector2d p = toView(s, static_cast<int>(i));
+    trails_[i].push_back({float(p.x()), float(p.y())});
+  }
+  trail_t_.push_back(s.t);
+  if (spec_.view.ghosts > 0) {
+    const double every = spec_.view.ghost_interval;
+    if (ghosts_.empty() || s.t >= ghosts_.back().t + every - 1e-9)
+      ghosts_.push_back({s.t, s.beanies, s.platform});
+  }
+}
+
+WorldRect BeanieView::camera(const BeanieSample& s) const {
+  const double aspect = static_cast<double>(width_) / height_;
+  const scene::ViewSpec& v = spec_.view;
+  const double min_span = v.span > 0 ? v.span : 6 * body_;
+  if (v.camera == "fixed") return centredRect(v.center_x, v.center_y, min_span, aspect);
+  if (v.camera == "follow") {
+    // centre on the beanies' mean position, constant zoom
+    Eigen::Vector2d c(0, 0);
+    for (size_t i = 0; i < s.beanies.size(); ++i) c += toView(s, static_cast<int>(i));
+    c /= static_cast<double>(s.beanies.size());
+    return centredRect(c.x(), c.y(), min_span, aspect);
+  }
+  Extent e = platform_frame_ ? extents_.relative : extents_.world;
+  if (!e.valid()) e.add(toView(s, 0).x(), toView(s, 0).y());
+  e.add(Extent{e.xmin - 1.5 * body_, e.xmax + 1.5 * body_, e.ymin - 1.5 * body_, e.ymax + 1.5 * body_});
+  return fitRect(e, aspect, 0.04, min_span);
+}
+
+void BeanieView::drawPlatform(Panel& p, const BeanieSample& s) const {
+  // the plate covers every place the beanies visit on it, plus a margin, and moves with x_p
+  const Eigen::Vector2d o = platformOffset(s.platform);
+  Extent rel = extents_.relative;
+  for (const sim::BeaniePose& b : s.beanies) rel.add(b.x, b.y);
+  const double margin = 2.5 * body_;
+  const WorldRect plate{rel.xmin - margin + o.x(), rel.xmax + margin + o.x(),
+                        rel.ymin - margin + o.y(), rel.ymax + margin + o.y()};
+  const Color fill = toColor(spec_.view.platform);
+  Polygon rect;
+  rect.points = {{float(plate.xmin), float(plate.ymin)}, {float(plate.xmax), float(plate.ymin)},
+                 {float(plate.xmax), float(plate.ymax)}, {float(plate.xmin), float(plate.ymax)}};
+  rect.fill = fill;
+  p.items.emplace_back(rect);
+  // a grid fixed to the plate: its motion is the platform's recoil
+  const double span = p.world.ymax - p.world.ymin;
+  const double step = niceStep(span, 10);
+  addGrid(p.items, plate, step, o.x(), o.y(), mix(fill, palette::kInk, 0.12f), 1.0f * pt_);
+  addGrid(p.items, plate, step * 5, o.x(), o.y(), mix(fill, palette::kInk, 0.25f), 1.6f * pt_);
+  Polyline border;
+  border.points = rect.points;
+  border.closed = true;
+  border.color = mix(fill, palette::kInk, 0.45f);
+  border.width_px = 2.0f * pt_;
+  p.items.emplace_back(std::move(border));
+}
+
+void BeanieView::drawTrails(Panel& p, double t) const {
+  // whole-run trails are solid; a finite trail fades out towards its tail
+  const double window = spec_.view.trail;
+  for (size_t i = 0; i < trails_.size(); ++i) {
+    size_t first = 0;
+    if (window > 0)
+      first = std::lower_bound(trail_t_.begin(), trail_t_.end(), t - window) - trail_t_.begin();
+    if (trails_[i].size() < first + 2) continue;
+    Polyline l;
+    l.points.assign(trails_[i].begin() + first, trails_[i].end());
+    l.color = agentColor(spec_.view, static_cast<int>(i));
+    l.width_px = 2.5f * pt_;
+    if (window > 0) {
+      const size_t n = l.points.size();
+      for (size_t k = 0; k < n; ++k)
+        l.colors.push_back(withAlpha(l.color, 0.1f + 0.9f * float(k) / float(n - 1)));
+    }
+    p.items.emplace_back(std::move(l));
+  }
+}
+
+void BeanieView::drawGhosts(Panel& p, double t) const {
+  // the last `ghosts` recorded poses, fainter the older they are
+  const int n = std::min<int>(spec_.view.ghosts, static_cast<int>(ghosts_.size()));
+  for (int g = 0; g < n; ++g) {
+    const Ghost& gh = ghosts_[ghosts_.size() - n + g];
+    if (gh.t >= t) continue;
+    const float alpha = 0.12f + 0.25f * float(g + 1) / float(n);
+    const Eigen::Vector2d o = platformOffset(gh.platform);
+    for (size_t i = 0; i < gh.beanies.size(); ++i)
+      drawBeanie(p, static_cast<int>(i), gh.beanies[i].x + o.x(), gh.beanies[i].y + o.y(),
+                 gh.beanies[i], alpha);
+  }
+}
+
+void BeanieView::drawBeanie(Panel& p, int i, double x, double y, const sim::BeaniePose& b,
+                            float alpha) const {
+  const double L = body_;
+  const Pose2 pose{x, y, b.theta};
+  const Color c = agentColor(spec_.view, i);
+  const double a = spec_.beanie.beanies[i].a;
+  // body: an egg from behind the wheel to the nose, tinted with the agent colour
+  Polygon body;
+  body.points = place(pose, eggOutline(1.35 * L, 0.85 * L, 0.62 * L, 72));
+  body.fill = withAlpha(mix(c, Color{1, 1, 1, 1}, 0.72f), alpha);
+  Polyline outline;
+  outline.points = body.points;
+  outline.closed = true;
+  outline.color = withAlpha(c, alpha);
+  outline.width_px = 2.2f * pt_;
+  p.items.emplace_back(std::move(body));
+  p.items.emplace_back(std::move(outline));
+  // the wheel: a knife edge along the heading, a behind the centre of mass
+  Polygon wheel;
+  wheel.points = place(Pose2{pose.apply(-a, 0).x, pose.apply(-a, 0).y, b.theta},
+                       rectOutline(0.55 * L, 0.13 * L));
+  wheel.fill = withAlpha(palette::kInk, alpha);
+  p.items.emplace_back(std::move(wheel));
+  // the rotor on top of the centre of mass, with a mark at its absolute angle θ + φ
+  Disc rotor;
+  rotor.center = {float(x), float(y)};
+  rotor.radius = float(0.36 * L);
+  rotor.fill = withAlpha(Color{1, 1, 1, 1}, alpha);
+  rotor.outline = withAlpha(mix(c, palette::kInk, 0.35f), alpha);
+  rotor.outline_px = 2.0f * pt_;
+  p.items.emplace_back(rotor);
+  const Pose2 rp{x, y, b.theta + b.phi};
+  Polyline mark;
+  mark.points = {rp.apply(0, 0), rp.apply(0.33 * L, 0)};
+  mark.color = withAlpha(palette::kInk, alpha);
+  mark.width_px = 2.4f * pt_;
+  p.items.emplace_back(std::move(mark));
+  Disc com;
+  com.center = {float(x), float(y)};
+  com.radius = 2.6f * pt_;
+  com.radius_px = true;
+  com.fill = withAlpha(palette::kInk, alpha);
+  p.items.emplace_back(com);
+}
+
+void BeanieView::fillOverlay(Frame& f, const BeanieSample& s) const {
+  // title, time, and the nonholonomic momenta of the first few beanies
+  Overlay& o = f.overlay;
+  o.visible = true;
+  o.title = spec_.title.empty() ? "ambient" : spec_.title;
+  o.font_px = 20 * pt_;
+  o.lines.push_back("t = " + fixed(s.t, 2) + " s");
+  const size_t n = std::min<size_t>(s.beanies.size(), 4);
+  for (size_t i = 0; i < n; ++i) {
+    const std::string k = s.beanies.size() > 1 ? std::to_string(i + 1) : "";
+    o.lines.push_back("J_LT" + k + " = " + fixed(s.diag.J_LT[i], 4) + "   J_RW" + k + " = " +
+                      fixed(s.diag.J_RW[i], 4));
+  }
+}
+
+Frame BeanieView::build(const BeanieSample& s) const {
+  Frame f;
+  f.width = width_;
+  f.height = height_;
+  f.background = toColor(spec_.view.background);
+  Panel p;
+  p.viewport = {0, 0, float(width_), float(height_)};
+  p.world = camera(s);
+  if (layer("platform")) drawPlatform(p, s);
+  if (layer("trail")) drawTrails(p, s.t);
+  if (layer("ghosts")) drawGhosts(p, s.t);
+  if (layer("beanie")) {
+    for (size_t i = 0; i < s.beanies.size(); ++i) {
+      const Eigen::Vector2d c = toView(s, static_cast<int>(i));
+      drawBeanie(p, static_cast<int>(i), c.x(), c.y(), s.beanies[i], 1.0f);
+    }
+  }
+  f.panels.push_back(std::move(p));
+  if (spec_.view.overlay && layer("overlay")) fillOverlay(f, s);
+  return f;
+}
+
+}  // namespace ambient::viz

@@ -1,0 +1,42 @@
+#pragma once
+// Colours and sizes shared by every drawing: a palette that reads well on white and in print,
+// conversions from scene colours, and the colormap for speeds.
+#include <string>
+
+#include "scene/scene_spec.h"
+#include "viz/frame.h"
+
+namespace ambient::viz {
+
+inline Color toColor(const scene::Rgba& c) { return {c.r, c.g, c.b, c.a}; }
+inline Color withAlpha(Color c, float a) { return {c.r, c.g, c.b, a}; }
+// linear mix of two colours, f = 0 gives a
+Color mix(const Color& a, const Color& b, float f);
+
+// agent i's colour: the scene's [[beanie]] color if set, else the built-in palette
+Color agentColor(const scene::ViewSpec& view, int i);
+
+// viridis, f in [0, 1]
+Color viridis(float f);
+
+namespace palette {
+inline constexpr Color kInk{0.13f, 0.13f, 0.15f, 1};        // outlines, axes, text
+inline constexpr Color kMuted{0.45f, 0.46f, 0.50f, 1};      // secondary text, ticks
+inline constexpr Color kGrid{0.86f, 0.86f, 0.88f, 1};       // plot grid lines
+inline constexpr Color kPositive{0.84f, 0.15f, 0.16f, 1};   // counter-clockwise vortices
+inline constexpr Color kNegative{0.12f, 0.35f, 0.75f, 1};   // clockwise vortices
+inline constexpr Color kStart{0.17f, 0.63f, 0.17f, 1};      // initial positions
+inline constexpr Color kEnd{0.84f, 0.15f, 0.16f, 1};        // final positions
+}  // namespace palette
+
+// Pixel sizes scale with the image: 1 "point" is height/1080 px times the scene's scale.
+struct Scale {
+  float px_per_pt = 1;
+  float operator()(float pt) const { return pt * px_per_pt; }
+};
+Scale scaleFor(int height, double user_scale);
+
+// "t = 12.50 s" style number formatting with a fixed number of decimals
+std::string fixed(double x, int decimals);
+
+}  // namespace ambient::viz
