@@ -71,7 +71,8 @@ TempFile::~TempFile() {
 }
 
 void TempFile::commit(bool sync) {
-  if (committed_ || discarded_) throw ImageError("temporary file for '" + final_path_ + "' already closed");
+  if (committed_ || discarded_)
+    throw ImageError("temporary file for '" + final_path_ + "' already closed");
 
   // optional durability: flush the data before the rename makes it visible
   if (sync) {

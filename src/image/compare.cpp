@@ -59,8 +59,8 @@ CompareResult compareImages(const Image& expected, const Image& actual,
   r.fraction_failing = pixels > 0 ? double(r.failing_pixels) / double(pixels) : 0.0;
   r.mean_diff = n > 0 ? double(sum_abs) / values : 0.0;
   const double mse = n > 0 ? double(sum_sq) / values : 0.0;
-  r.psnr = mse > 0.0 ? 10.0 * std::log10(255.0 * 255.0 / mse)
-                     : std::numeric_limits<double>::infinity();
+  r.psnr =
+      mse > 0.0 ? 10.0 * std::log10(255.0 * 255.0 / mse) : std::numeric_limits<double>::infinity();
   r.pass = r.fraction_failing <= options.max_fraction;
   return r;
 }

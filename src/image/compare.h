@@ -8,8 +8,8 @@
 namespace ambient::image {
 
 struct CompareOptions {
-  int max_abs = 2;              // a pixel fails if any channel differs by more than this (0..255)
-  double max_fraction = 0.0005; // the comparison fails if more than this fraction of pixels fail
+  int max_abs = 2;               // a pixel fails if any channel differs by more than this (0..255)
+  double max_fraction = 0.0005;  // the comparison fails if more than this fraction of pixels fail
 };
 
 // Every number is over all four channels (R, G, B, A). With different sizes, same_size and pass

@@ -38,7 +38,8 @@ bool everyAlphaOpaque(const Image& image) {
 // returns false with `message` filled on failure.
 bool writeRows(std::FILE* file, const Image& image, png_bytep* rows, PngLevel level, bool opaque,
                char* message) {
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, message, onPngError, onPngWarning);
+  png_structp png =
+      png_create_write_struct(PNG_LIBPNG_VER_STRING, message, onPngError, onPngWarning);
   if (png == nullptr) {
     std::snprintf(message, kMessageSize, "out of memory");
     return false;

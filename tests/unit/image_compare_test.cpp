@@ -83,8 +83,8 @@ TEST(ImageCompare, SizeMismatchFails) {
 TEST(ImageCompare, DiffImageMarksFailingPixelRed) {
   const Image a = solid(16, 8, 200, 200, 200);
   Image b = a;
-  b.pixel(3, 4)[2] = 0;    // fails
-  b.pixel(10, 2)[0] = 201; // differs within tolerance
+  b.pixel(3, 4)[2] = 0;     // fails
+  b.pixel(10, 2)[0] = 201;  // differs within tolerance
   const Image d = diffImage(a, b, 2);
   ASSERT_EQ(d.width, 16);
   ASSERT_EQ(d.height, 8);

@@ -1,0 +1,285 @@
+// The MP4 sink: RGBA frames -> libswscale (BT.709) -> libx264 -> MP4 muxer, on one encoder
+// thread behind a bounded queue; the file is written beside the target and renamed at the end.
+#include "output/mp4_sink.h"
+
+extern "C" {
+#include <libavformat/avformat.h>
+#include <libswscale/swscale.h>
+}
+
+#include <atomic>
+#include <chrono>
+#include <mutex>
+#include <thread>
+
+#include "image/atomic_file.h"
+#include "output/bounded_queue.h"
+#include "output/h264_encoder.h"
+
+namespace ambient::output {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+}  // namespace
+
+struct Mp4Sink::Impl {
+  Mp4Options options;
+  std::string path;
+  image::TempFile temp;  // ".<name>.tmp-<pid>-<n>.mp4": the extension keeps tools happy
+  detail::CodecContextPtr codec;
+  detail::FramePtr yuv;
+  detail::PacketPtr packet;
+  AVFormatContext* format = nullptr;
+  AVStream* stream = nullptr;
+  SwsContext* sws = nullptr;
+  BoundedQueue<image::Image> queue;
+  std::thread thread;
+  std::atomic<bool> cancelled{false};
+
+  // shared with the encoder thread under `mutex`
+  mutable std::mutex mutex;
+  std::string error;  // first encoder-thread error, empty if none
+  Mp4Stats stats;
+
+  // producer side only
+  long frames_queued = 0;
+  int last_index = -1;
+  bool closed = false;  // finish() or abort() ran, or a failure stopped the sink
+  std::string failure;  // why the sink stopped, if it failed; finish() repeats it
+
+  Impl(const std::string& p, const Mp4Options& o)
+      : options(o),
+        path(p),
+        temp(p, ".mp4"),
+        queue(static_cast<size_t>(o.queue_frames < 1 ? 1 : o.queue_frames)) {}
+
+  ~Impl() { release(); }
+
+  // encoder, converter and muxer, all opened before the thread starts so errors surface here
+  void open() {
+    codec = detail::openH264Encoder(options, true);
+    yuv = detail::allocYuvFrame(options.width, options.height);
+    packet.reset(av_packet_alloc());
+    if (!packet) throw EncodeError("out of memory allocating a packet");
+    openConverter();
+    openMuxer();
+  }
+
+  void openConverter() {
+    // RGBA (full range) -> yuv420p with the BT.709 matrix at limited range, as tagged
+    sws =
+        sws_getContext(options.width, options.height, AV_PIX_FMT_RGBA, options.width,
+                       options.height, AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr, nullptr, nullptr);
+    if (sws == nullptr) throw EncodeError("cannot create the RGBA -> yuv420p converter");
+    const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
+    if (sws_setColorspaceDetails(sws, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16) < 0) {
+      throw EncodeError("libswscale rejected the BT.709 conversion");
+    }
+  }
+
+  void openMuxer() {
+    // the muxer is named explicitly; the temporary name is never a guess for the format
+    int ret = avformat_alloc_output_context2(&format, nullptr, "mp4", temp.path().c_str());
+    if (ret < 0 || format == nullptr)
+      throw EncodeError("cannot create the MP4 muxer: " + detail::avError(ret));
+    stream = avformat_new_stream(format, nullptr);
+    if (stream == nullptr) throw EncodeError("cannot add a video stream");
+    stream->time_base = codec->time_base;
+    stream->avg_frame_rate = codec->framerate;
+    ret = avcodec_parameters_from_context(stream->codecpar, codec.get());
+    if (ret < 0) throw EncodeError("cannot copy encoder parameters: " + detail::avError(ret));
+
+    ret = avio_open(&format->pb, temp.path().c_str(), AVIO_FLAG_WRITE);
+    if (ret < 0) throw EncodeError("cannot write '" + path + "': " + detail::avError(ret));
+
+    // faststart: the trailer moves the index (moov) before the data, for streaming playback
+    AVDictionary* dict = nullptr;
+    av_dict_set(&dict, "movflags", "+faststart", 0);
+    ret = avformat_write_header(format, &dict);
+    av_dict_free(&dict);
+    if (ret < 0)
+      throw EncodeError("cannot write the MP4 header of '" + path + "': " + detail::avError(ret));
+  }
+
+  // the encoder thread: convert, encode, mux until the queue closes; then flush and trailer
+  void run() {
+    try {
+      while (std::optional<image::Image> frame = queue.pop()) {
+        if (cancelled) return;
+        encode(*frame);
+      }
+      if (cancelled) return;
+      sendAndMux(nullptr);
+      const auto t0 = Clock::now();
+      const int ret = av_write_trailer(format);
+      if (ret < 0) throw EncodeError("cannot finish '" + path + "': " + detail::avError(ret));
+      std::lock_guard lock(mutex);
+      stats.mux_ms += msSince(t0);
+    } catch (const std::exception& e) {
+      std::lock_guard lock(mutex);
+      error = e.what();
+      queue.cancel();  // unblocks a producer waiting in write()
+    }
+  }
+
+  void encode(const image::Image& frame) {
+    const auto t0 = Clock::now();
+    int ret = av_frame_make_writable(yuv.get());
+    if (ret < 0) throw EncodeError("cannot reuse the video frame: " + detail::avError(ret));
+    const uint8_t* src[1] = {frame.rgba.data()};
+    const int stride[1] = {frame.width * 4};
+    sws_scale(sws, src, stride, 0, frame.height, yuv->data, yuv->linesize);
+    yuv->pts = stats.frames;  // frame n at n/fps; only this thread writes stats.frames
+    {
+      std::lock_guard lock(mutex);
+      stats.convert_ms += msSince(t0);
+    }
+    sendAndMux(yuv.get());
+    std::lock_guard lock(mutex);
+    ++stats.frames;
+  }
+
+  // one frame (or nullptr to flush) into x264, every packet it returns into the muxer
+  void sendAndMux(const AVFrame* frame) {
+    auto t0 = Clock::now();
+    double encode_ms = 0.0, mux_ms = 0.0;
+    int ret = avcodec_send_frame(codec.get(), frame);
+    if (ret < 0) throw EncodeError("H.264 encoding failed: " + detail::avError(ret));
+    for (;;) {
+      ret = avcodec_receive_packet(codec.get(), packet.get());
+      encode_ms += msSince(t0);
+      if (ret == AVERROR(EAGAIN) || ret == AVERROR_EOF) break;
+      if (ret < 0) throw EncodeError("H.264 encoding failed: " + detail::avError(ret));
+      t0 = Clock::now();
+      av_packet_rescale_ts(packet.get(), codec->time_base, stream->time_base);
+      packet->stream_index = stream->index;
+      ret = av_interleaved_write_frame(format, packet.get());
+      mux_ms += msSince(t0);
+      if (ret < 0) throw EncodeError("cannot write '" + path + "': " + detail::avError(ret));
+      t0 = Clock::now();
+    }
+    std::lock_guard lock(mutex);
+    stats.encode_ms += encode_ms;
+    stats.mux_ms += mux_ms;
+  }
+
+  std::string takeError() {
+    std::lock_guard lock(mutex);
+    return error;
+  }
+
+  void join() {
+    if (thread.joinable()) thread.join();
+  }
+
+  // frees FFmpeg state and closes the file (idempotent)
+  void release() {
+    if (sws != nullptr) sws_freeContext(sws);
+    sws = nullptr;
+    if (format != nullptr) {
+      if (format->pb != nullptr) avio_closep(&format->pb);
+      avformat_free_context(format);
+      format = nullptr;
+    }
+    codec.reset();
+    yuv.reset();
+    packet.reset();
+  }
+
+  // stop after a failure: drop the file and remember why, then throw
+  [[noreturn]] void fail(const std::string& why) {
+    stop();
+    failure = why;
+    throw EncodeError(why);
+  }
+
+  // stop the thread, drop the file: abort, or the end of a failed write or finish
+  void stop() {
+    cancelled = true;
+    queue.cancel();
+    join();
+    release();
+    temp.discard();
+    closed = true;
+  }
+};
+
+Mp4Sink::Mp4Sink(const std::string& path, const Mp4Options& options)
+    : impl_(std::make_unique<Impl>(path, options)) {
+  impl_->open();  // on failure ~Impl releases everything and TempFile removes the file
+  impl_->thread = std::thread([impl = impl_.get()] { impl->run(); });
+}
+
+Mp4Sink::~Mp4Sink() {
+  if (!impl_->closed) impl_->stop();
+}
+
+void Mp4Sink::write(const image::Image& frame, int index) {
+  Impl& m = *impl_;
+  if (m.closed)
+    throw EncodeError(m.failure.empty() ? "'" + m.path + "' is already finished" : m.failure);
+  if (frame.width != m.options.width || frame.height != m.options.height) {
+    throw EncodeError("frame " + std::to_string(index) + " is " + std::to_string(frame.width) +
+                      "x" + std::to_string(frame.height) + ", the video is " +
+                      std::to_string(m.options.width) + "x" + std::to_string(m.options.height));
+  }
+  if (index <= m.last_index)
+    throw EncodeError("frame index " + std::to_string(index) + " does not increase");
+
+  // a failed encoder thread cancels the queue, so push returns false instead of blocking
+  const auto t0 = Clock::now();
+  const bool queued = m.queue.push(frame);
+  {
+    std::lock_guard lock(m.mutex);
+    m.stats.write_wait_ms += msSince(t0);
+  }
+  const std::string error = m.takeError();
+  if (!queued || !error.empty()) m.fail(error.empty() ? "'" + m.path + "' was aborted" : error);
+  m.last_index = index;
+  ++m.frames_queued;
+}
+
+void Mp4Sink::finish() {
+  Impl& m = *impl_;
+  if (m.closed) {
+    if (!m.failure.empty()) throw EncodeError(m.failure);
+    return;
+  }
+  if (m.frames_queued == 0) m.fail("no frames were rendered; '" + m.path + "' was not written");
+
+  // drain: the thread encodes what is queued, flushes x264 and writes the trailer
+  m.queue.close();
+  m.join();
+  const std::string error = m.takeError();
+  if (!error.empty()) m.fail(error);
+
+  // close the file, then make it visible under its real name
+  const int ret = avio_closep(&m.format->pb);
+  if (ret < 0) m.fail("cannot close '" + m.path + "': " + detail::avError(ret));
+  m.release();
+  try {
+    m.temp.commit();
+  } catch (const std::exception& e) {
+    m.fail(e.what());
+  }
+  m.closed = true;
+}
+
+void Mp4Sink::abort() {
+  if (!impl_->closed) impl_->stop();
+}
+
+Mp4Stats Mp4Sink::stats() const {
+  std::lock_guard lock(impl_->mutex);
+  return impl_->stats;
+}
+
+std::unique_ptr<Mp4Sink> makeMp4Sink(const std::string& path, const Mp4Options& options) {
+  return std::make_unique<Mp4Sink>(path, options);
+}
+
+}  // namespace ambient::output

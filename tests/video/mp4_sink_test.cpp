@@ -1,0 +1,314 @@
+// The MP4 sink, checked by decoding its output with libavformat/libavcodec: codec, pixel
+// format, size, colour tags, frame count, faststart layout, and decoded pixels against the
+// source frames (PSNR). Never compares encoded bytes.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+#include <libswscale/swscale.h>
+}
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include "image/compare.h"
+#include "output/mp4_sink.h"
+
+namespace fs = std::filesystem;
+using ambient::image::Image;
+using ambient::output::EncodeError;
+using ambient::output::Mp4Options;
+
+namespace {
+
+constexpr int kW = 320, kH = 240;
+
+// white, three fixed colour patches (to catch a wrong YUV matrix) and a moving dark square
+Image sourceFrame(int k) {
+  Image im(kW, kH);
+  for (int y = 0; y < kH; ++y) {
+    for (int x = 0; x < kW; ++x) {
+      uint8_t* p = im.pixel(x, y);
+      p[0] = p[1] = p[2] = 255, p[3] = 255;
+      const int patch = y >= 180 && y < 220 ? (x - 40) / 60 : -1;
+      if (x >= 40 && patch >= 0 && patch < 3 && (x - 40) % 60 < 40) {
+        const uint8_t colours[3][3] = {{220, 30, 30}, {30, 180, 60}, {40, 60, 200}};
+        p[0] = colours[patch][0], p[1] = colours[patch][1], p[2] = colours[patch][2];
+      }
+    }
+  }
+  for (int y = 40 + 2 * k; y < 80 + 2 * k; ++y) {
+    for (int x = 10 + 5 * k; x < 50 + 5 * k && x < kW; ++x) {
+      uint8_t* p = im.pixel(x, y);
+      p[0] = 30, p[1] = 40, p[2] = 110;
+    }
+  }
+  return im;
+}
+
+struct Decoded {
+  std::string codec;
+  AVPixelFormat pix_fmt = AV_PIX_FMT_NONE;
+  int width = 0, height = 0;
+  AVColorPrimaries primaries = AVCOL_PRI_UNSPECIFIED;
+  AVColorTransferCharacteristic trc = AVCOL_TRC_UNSPECIFIED;
+  AVColorSpace space = AVCOL_SPC_UNSPECIFIED;
+  AVColorRange range = AVCOL_RANGE_UNSPECIFIED;
+  int64_t stream_frames = 0;  // nb_frames from the container
+  double duration_s = 0.0;
+  std::vector<Image> frames;  // decoded and converted back to RGBA with BT.709, limited range
+};
+
+// yuv420p -> RGBA the way a player would for these tags
+Image toRgba(const AVFrame* f) {
+  Image im(f->width, f->height);
+  SwsContext* sws =
+      sws_getContext(f->width, f->height, AVPixelFormat(f->format), f->width, f->height,
+                     AV_PIX_FMT_RGBA, SWS_BILINEAR, nullptr, nullptr, nullptr);
+  const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
+  sws_setColorspaceDetails(sws, bt709, 0, bt709, 1, 0, 1 << 16, 1 << 16);
+  uint8_t* dst[1] = {im.rgba.data()};
+  const int stride[1] = {f->width * 4};
+  sws_scale(sws, f->data, f->linesize, 0, f->height, dst, stride);
+  sws_freeContext(sws);
+  return im;
+}
+
+Decoded decodeVideo(const std::string& path) {
+  Decoded out;
+  AVFormatContext* fmt = nullptr;
+  if (avformat_open_input(&fmt, path.c_str(), nullptr, nullptr) < 0) {
+    ADD_FAILURE() << "cannot open " << path;
+    return out;
+  }
+  avformat_find_stream_info(fmt, nullptr);
+  const int s = av_find_best_stream(fmt, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
+  EXPECT_GE(s, 0);
+  if (s < 0) {
+    avformat_close_input(&fmt);
+    return out;
+  }
+
+  // container-level facts
+  const AVCodecParameters* par = fmt->streams[s]->codecpar;
+  out.codec = avcodec_get_name(par->codec_id);
+  out.pix_fmt = AVPixelFormat(par->format);
+  out.width = par->width, out.height = par->height;
+  out.primaries = par->color_primaries, out.trc = par->color_trc;
+  out.space = par->color_space, out.range = par->color_range;
+  out.stream_frames = fmt->streams[s]->nb_frames;
+  out.duration_s = fmt->duration / double(AV_TIME_BASE);
+
+  // decode every frame
+  const AVCodec* codec = avcodec_find_decoder(par->codec_id);
+  AVCodecContext* dec = avcodec_alloc_context3(codec);
+  avcodec_parameters_to_context(dec, par);
+  EXPECT_EQ(avcodec_open2(dec, codec, nullptr), 0);
+  AVPacket* pkt = av_packet_alloc();
+  AVFrame* frame = av_frame_alloc();
+  auto receive = [&] {
+    while (avcodec_receive_frame(dec, frame) == 0) out.frames.push_back(toRgba(frame));
+  };
+  while (av_read_frame(fmt, pkt) >= 0) {
+    if (pkt->stream_index == s) avcodec_send_packet(dec, pkt);
+    av_packet_unref(pkt);
+    receive();
+  }
+  avcodec_send_packet(dec, nullptr);
+  receive();
+  av_frame_free(&frame);
+  av_packet_free(&pkt);
+  avcodec_free_context(&dec);
+  avformat_close_input(&fmt);
+  return out;
+}
+
+// top-level MP4 box types in file order
+std::vector<std::string> topLevelBoxes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  std::vector<std::string> boxes;
+  size_t at = 0;
+  while (at + 8 <= bytes.size()) {
+    uint64_t size = 0;
+    for (int i = 0; i < 4; ++i) size = size << 8 | uint8_t(bytes[at + i]);
+    boxes.push_back(bytes.substr(at + 4, 4));
+    if (size == 1 && at + 16 <= bytes.size()) {
+      size = 0;
+      for (int i = 8; i < 16; ++i) size = size << 8 | uint8_t(bytes[at + i]);
+    } else if (size == 0) {
+      size = bytes.size() - at;
+    }
+    if (size < 8) break;
+    at += size;
+  }
+  return boxes;
+}
+
+class Mp4SinkTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("ambient_mp4_test_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string file(const std::string& name) const { return (dir_ / name).string(); }
+  int entries() const { return static_cast<int>(std::distance(fs::directory_iterator(dir_), {})); }
+
+  static Mp4Options options() {
+    Mp4Options o;
+    o.width = kW, o.height = kH, o.fps = 30, o.queue_frames = 2;
+    return o;
+  }
+  void encode(const std::string& path, int frames) {
+    auto sink = ambient::output::makeMp4Sink(path, options());
+    for (int k = 0; k < frames; ++k) sink->write(sourceFrame(k), k);
+    sink->finish();
+    EXPECT_EQ(sink->stats().frames, frames);
+  }
+  fs::path dir_;
+};
+
+}  // namespace
+
+TEST_F(Mp4SinkTest, ProducesTaggedH264WithEveryFrame) {
+  encode(file("a.mp4"), 45);
+  EXPECT_EQ(entries(), 1);  // the video only: the temporary file was renamed
+
+  const Decoded d = decodeVideo(file("a.mp4"));
+  EXPECT_EQ(d.codec, "h264");
+  EXPECT_EQ(d.pix_fmt, AV_PIX_FMT_YUV420P);
+  EXPECT_EQ(d.width, kW);
+  EXPECT_EQ(d.height, kH);
+  EXPECT_EQ(d.primaries, AVCOL_PRI_BT709);
+  EXPECT_EQ(d.trc, AVCOL_TRC_BT709);
+  EXPECT_EQ(d.space, AVCOL_SPC_BT709);
+  EXPECT_EQ(d.range, AVCOL_RANGE_MPEG);
+  EXPECT_EQ(d.stream_frames, 45);
+  EXPECT_EQ(d.frames.size(), 45u);
+  EXPECT_NEAR(d.duration_s, 1.5, 0.05);
+}
+
+TEST_F(Mp4SinkTest, IndexPrecedesDataForFaststart) {
+  encode(file("a.mp4"), 10);
+  const std::vector<std::string> boxes = topLevelBoxes(file("a.mp4"));
+  const auto moov = std::find(boxes.begin(), boxes.end(), "moov");
+  const auto mdat = std::find(boxes.begin(), boxes.end(), "mdat");
+  ASSERT_NE(moov, boxes.end());
+  ASSERT_NE(mdat, boxes.end());
+  EXPECT_LT(moov - boxes.begin(), mdat - boxes.begin());
+}
+
+TEST_F(Mp4SinkTest, DecodedFramesMatchSource) {
+  encode(file("a.mp4"), 45);
+  const Decoded d = decodeVideo(file("a.mp4"));
+  ASSERT_EQ(d.frames.size(), 45u);
+  for (int k : {0, 20, 44}) {
+    const ambient::image::CompareResult r = compareImages(sourceFrame(k), d.frames[k]);
+    EXPECT_GT(r.psnr, 35.0) << "frame " << k << ": " << describe(r);
+  }
+
+  // the colour patches come back with their colour: a BT.601/709 mix-up shifts them by >10
+  const Image& f = d.frames[20];
+  const int centres[3][2] = {{60, 200}, {120, 200}, {180, 200}};
+  const int colours[3][3] = {{220, 30, 30}, {30, 180, 60}, {40, 60, 200}};
+  for (int i = 0; i < 3; ++i) {
+    const uint8_t* p = f.pixel(centres[i][0], centres[i][1]);
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(p[c], colours[i][c], 4) << "patch " << i << " channel " << c;
+  }
+}
+
+TEST_F(Mp4SinkTest, FinishingEarlyGivesShorterValidVideo) {
+  // as after Ctrl-C: the producer stops and the sink is finished after 12 frames
+  encode(file("short.mp4"), 12);
+  const Decoded d = decodeVideo(file("short.mp4"));
+  EXPECT_EQ(d.frames.size(), 12u);
+  EXPECT_EQ(d.stream_frames, 12);
+  EXPECT_NEAR(d.duration_s, 0.4, 0.05);
+  EXPECT_GT(compareImages(sourceFrame(11), d.frames.back()).psnr, 35.0);
+}
+
+TEST_F(Mp4SinkTest, OddOrBadSettingsThrow) {
+  Mp4Options o = options();
+  o.width = 321;
+  EXPECT_THROW(ambient::output::makeMp4Sink(file("odd.mp4"), o), EncodeError);
+  o = options();
+  o.height = 239;
+  EXPECT_THROW(ambient::output::makeMp4Sink(file("odd.mp4"), o), EncodeError);
+  o = options();
+  o.preset = "warp-speed";
+  EXPECT_THROW(ambient::output::makeMp4Sink(file("bad.mp4"), o), EncodeError);
+  EXPECT_EQ(entries(), 0);
+}
+
+TEST_F(Mp4SinkTest, AbortLeavesNoFiles) {
+  {
+    auto sink = ambient::output::makeMp4Sink(file("a.mp4"), options());
+    for (int k = 0; k < 10; ++k) sink->write(sourceFrame(k), k);
+    EXPECT_EQ(entries(), 1);  // the temporary file exists meanwhile
+    sink->abort();
+    sink->abort();  // harmless twice
+  }
+  {
+    // destroyed without finish(): same as abort
+    auto sink = ambient::output::makeMp4Sink(file("b.mp4"), options());
+    sink->write(sourceFrame(0), 0);
+  }
+  EXPECT_EQ(entries(), 0);
+}
+
+TEST_F(Mp4SinkTest, WrongFrameSizeOrNoFramesThrow) {
+  auto sink = ambient::output::makeMp4Sink(file("a.mp4"), options());
+  EXPECT_THROW(sink->write(Image(kW, kH + 2), 0), EncodeError);
+  EXPECT_THROW(sink->finish(), EncodeError);  // nothing was written
+  EXPECT_EQ(entries(), 0);
+}
+
+TEST_F(Mp4SinkTest, MissingDirectoryThrowsNamingPath) {
+  const std::string path = file("gone/a.mp4");
+  try {
+    ambient::output::makeMp4Sink(path, options());
+    FAIL() << "expected EncodeError";
+  } catch (const EncodeError& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(Mp4SinkTest, DirectoryRemovedDuringEncodingSurfacesAsEncodeError) {
+  fs::create_directories(dir_ / "out");
+  const std::string path = file("out/a.mp4");
+  auto sink = ambient::output::makeMp4Sink(path, options());
+  for (int k = 0; k < 5; ++k) sink->write(sourceFrame(k), k);
+  fs::remove_all(dir_ / "out");
+
+  // the error comes from a later write() or at the latest from finish()
+  bool thrown = false;
+  try {
+    for (int k = 5; k < 20; ++k) sink->write(sourceFrame(k), k);
+    sink->finish();
+  } catch (const EncodeError& e) {
+    thrown = true;
+  }
+  EXPECT_TRUE(thrown);
+  EXPECT_THROW(sink->finish(), EncodeError);  // finishing again repeats the failure
+  EXPECT_FALSE(fs::exists(path));
+  EXPECT_EQ(entries(), 0);
+}
+
+TEST_F(Mp4SinkTest, X264BenchmarkRuns) {
+  const double fps = ambient::output::benchmarkX264(kW, kH, 10, 30, 20, "veryfast");
+  EXPECT_GT(fps, 0.0);
+  EXPECT_TRUE(std::isfinite(fps));
+  EXPECT_THROW(ambient::output::benchmarkX264(kW + 1, kH, 10, 30, 20, "veryfast"), EncodeError);
+}
