@@ -1,0 +1,121 @@
+// OSMesa context, framebuffer objects and read back. Raw GL: see gl_context.h.
+#include "render/gl_context.h"
+
+#include <GL/osmesa.h>
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <cstring>
+#include <string>
+
+#include "render/renderer.h"
+
+namespace ambient::render {
+
+GlContext::GlContext(int width, int height, int msaa)
+    : width_(width), height_(height), msaa_(msaa) {
+  if (width <= 0 || height <= 0) throw RenderError("render: image size must be positive");
+
+  // core profile 3.3, no depth/stencil in OSMesa's own buffer: we draw into our FBO
+  const int attribs[] = {OSMESA_FORMAT,          OSMESA_RGBA,
+                         OSMESA_DEPTH_BITS,      0,
+                         OSMESA_STENCIL_BITS,    0,
+                         OSMESA_ACCUM_BITS,      0,
+                         OSMESA_PROFILE,         OSMESA_CORE_PROFILE,
+                         OSMESA_CONTEXT_MAJOR_VERSION, 3,
+                         OSMESA_CONTEXT_MINOR_VERSION, 3,
+                         0};
+  OSMesaContext ctx = OSMesaCreateContextAttribs(attribs, nullptr);
+  if (!ctx) throw RenderError("render: OSMesaCreateContextAttribs failed (OpenGL 3.3 core)");
+  osmesa_ = ctx;
+
+  // OSMesa needs a buffer to make the context current; a tiny one, never read
+  osmesa_buffer_.assign(4 * 4 * 4, 0);
+  if (!OSMesaMakeCurrent(ctx, osmesa_buffer_.data(), GL_UNSIGNED_BYTE, 4, 4)) {
+    OSMesaDestroyContext(ctx);
+    throw RenderError("render: OSMesaMakeCurrent failed");
+  }
+  GLint max_samples = 0;
+  glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+  if (msaa_ > max_samples) msaa_ = max_samples;
+  createFramebuffers();
+}
+
+GlContext::~GlContext() {
+  auto ctx = static_cast<OSMesaContext>(osmesa_);
+  OSMesaMakeCurrent(ctx, osmesa_buffer_.data(), GL_UNSIGNED_BYTE, 4, 4);
+  glDeleteFramebuffers(1, &draw_fbo_);
+  glDeleteRenderbuffers(1, &draw_color_);
+  glDeleteRenderbuffers(1, &draw_depth_);
+  if (resolve_fbo_) glDeleteFramebuffers(1, &resolve_fbo_);
+  if (resolve_color_) glDeleteRenderbuffers(1, &resolve_color_);
+  OSMesaDestroyContext(ctx);
+}
+
+void GlContext::createFramebuffers() {
+  // draw target: colour + depth/stencil (stencil keeps translucent strokes from double blending)
+  glGenFramebuffers(1, &draw_fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
+  glGenRenderbuffers(1, &draw_color_);
+  glBindRenderbuffer(GL_RENDERBUFFER, draw_color_);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, msaa_, GL_RGBA8, width_, height_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, draw_color_);
+  glGenRenderbuffers(1, &draw_depth_);
+  glBindRenderbuffer(GL_RENDERBUFFER, draw_depth_);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, msaa_, GL_DEPTH24_STENCIL8, width_, height_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                            draw_depth_);
+  GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  if (status != GL_FRAMEBUFFER_COMPLETE)
+    throw RenderError("render: framebuffer incomplete (status " + std::to_string(status) + ")");
+
+  // resolve target for multisampling: single-sample colour only
+  if (msaa_ > 0) {
+    glGenFramebuffers(1, &resolve_fbo_);
+    glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
+    glGenRenderbuffers(1, &resolve_color_);
+    glBindRenderbuffer(GL_RENDERBUFFER, resolve_color_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width_, height_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                              resolve_color_);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw RenderError("render: resolve framebuffer incomplete");
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
+  scratch_.resize(static_cast<size_t>(width_) * height_ * 4);
+}
+
+void GlContext::makeCurrent() {
+  auto ctx = static_cast<OSMesaContext>(osmesa_);
+  if (OSMesaGetCurrentContext() != ctx)
+    OSMesaMakeCurrent(ctx, osmesa_buffer_.data(), GL_UNSIGNED_BYTE, 4, 4);
+  // the viewport starts at the size of OSMesa's tiny buffer: always the whole image
+  glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
+  glViewport(0, 0, width_, height_);
+}
+
+void GlContext::readPixels(uint8_t* rgba) {
+  // resolve samples into the single-sample target (scissor would limit the blit)
+  GLuint source = draw_fbo_;
+  glDisable(GL_SCISSOR_TEST);
+  if (msaa_ > 0) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+    source = resolve_fbo_;
+  }
+
+  // GL rows are bottom-up; copy them reversed so row 0 is the top
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, source);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, scratch_.data());
+  const size_t row = static_cast<size_t>(width_) * 4;
+  for (int y = 0; y < height_; ++y)
+    std::memcpy(rgba + y * row, scratch_.data() + (height_ - 1 - y) * row, row);
+  glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
+  if (GLenum err = glGetError(); err != GL_NO_ERROR)
+    throw RenderError("render: GL error " + std::to_string(err) + " during draw/read back");
+}
+
+}  // namespace ambient::render

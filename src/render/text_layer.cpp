@@ -1,0 +1,180 @@
+// Text and overlay through Dear ImGui (see example_null for ImGui without a window).
+#include "render/text_layer.h"
+
+#include <imgui.h>
+#include <imgui_impl_opengl3.h>
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+#include "render/renderer.h"
+
+namespace ambient::render {
+namespace {
+
+// loaded sizes (px); a text is drawn with the nearest larger one, scaled down
+constexpr float kFontSizes[] = {13, 18, 24, 32, 44, 64};
+
+// Latin-1, Greek, punctuation (dashes, primes), arrows, the common math operators
+constexpr ImWchar kGlyphRanges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2010, 0x2044,
+                                    0x2190, 0x21FF, 0x2200, 0x22FF, 0};
+
+std::string findFont() {
+  namespace fs = std::filesystem;
+#ifdef AMBIENT_ASSET_DIR
+  if (fs::exists(AMBIENT_ASSET_DIR "/fonts/DejaVuSans.ttf")) return AMBIENT_ASSET_DIR "/fonts/DejaVuSans.ttf";
+#endif
+  const char* system = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+  return fs::exists(system) ? system : "";
+}
+
+ImU32 toImColor(const viz::Color& c) {
+  auto byte = [](float v) { return static_cast<int>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255)); };
+  return IM_COL32(byte(c.r), byte(c.g), byte(c.b), byte(c.a));
+}
+
+}  // namespace
+
+TextLayer::TextLayer(int width, int height) : width_(width), height_(height) {
+  IMGUI_CHECKVERSION();
+  ImGuiContext* previous = ImGui::GetCurrentContext();
+  ctx_ = ImGui::CreateContext();
+  ImGui::SetCurrentContext(ctx_);
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;
+  io.LogFilename = nullptr;
+
+  // fonts: every size from the same file; 2x vertical oversampling keeps small sizes crisp
+  const std::string path = findFont();
+  for (float size : kFontSizes) {
+    ImFontConfig cfg;
+    cfg.OversampleH = 3;
+    cfg.OversampleV = 2;
+    ImFont* font = nullptr;
+    if (!path.empty()) font = io.Fonts->AddFontFromFileTTF(path.c_str(), size, &cfg, kGlyphRanges);
+    if (!font) {
+      cfg.SizePixels = size;
+      font = io.Fonts->AddFontDefault(&cfg);
+    } else {
+      truetype_ = true;
+    }
+    fonts_.push_back(font);
+  }
+  if (!io.Fonts->Build()) throw RenderError("render: ImGui font atlas failed to build");
+  io.FontDefault = fonts_[1];
+
+  // style: the default dark theme, focus-independent title bar (determinism)
+  ImGui::StyleColorsDark();
+  ImGuiStyle& style = ImGui::GetStyle();
+  style.WindowRounding = 4;
+  style.Colors[ImGuiCol_TitleBgActive] = style.Colors[ImGuiCol_TitleBg];
+  style.Colors[ImGuiCol_TitleBgCollapsed] = style.Colors[ImGuiCol_TitleBg];
+
+  if (!ImGui_ImplOpenGL3_Init("#version 330 core")) {
+    ImGui::DestroyContext(ctx_);
+    throw RenderError("render: ImGui OpenGL 3 backend failed to initialise");
+  }
+  if (previous) ImGui::SetCurrentContext(previous);
+}
+
+TextLayer::~TextLayer() {
+  ImGui::SetCurrentContext(ctx_);
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui::DestroyContext(ctx_);
+}
+
+ImFont* TextLayer::pick(float size_px) const {
+  for (ImFont* f : fonts_)
+    if (f->FontSize >= size_px - 0.01f) return f;
+  return fonts_.back();
+}
+
+void TextLayer::draw(const std::vector<PlacedText>& texts, const viz::Overlay& overlay) {
+  ImGui::SetCurrentContext(ctx_);
+  ImGuiIO& io = ImGui::GetIO();
+  io.DisplaySize = ImVec2(static_cast<float>(width_), static_cast<float>(height_));
+  io.DeltaTime = 1.0f / 30.0f;
+
+  // the overlay's font scale is global to the frame (the title bar uses it too)
+  ImFont* overlay_font = pick(overlay.font_px);
+  io.FontGlobalScale = overlay.font_px / overlay_font->FontSize;
+
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui::NewFrame();
+  for (const PlacedText& t : texts) addText(t);
+  if (overlay.visible) addOverlay(overlay);
+  ImGui::Render();
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+void TextLayer::addText(const PlacedText& placed) {
+  const viz::Text& t = *placed.text;
+  if (t.text.empty() || t.size_px <= 0) return;
+  ImDrawList* dl = ImGui::GetBackgroundDrawList();
+  ImFont* font = pick(t.size_px);
+  const char* begin = t.text.c_str();
+  const char* end = begin + t.text.size();
+
+  // anchor within the unrotated box; a huge clip rect so glyphs that only land on screen
+  // after rotation are not culled
+  const ImVec2 box = font->CalcTextSizeA(t.size_px, FLT_MAX, 0, begin, end);
+  const ImVec2 p(placed.pos.x, placed.pos.y);
+  const ImVec2 top_left(p.x - t.anchor.x * box.x, p.y - t.anchor.y * box.y);
+  dl->PushClipRect(ImVec2(-1e5f, -1e5f), ImVec2(1e5f, 1e5f));
+  const int v0 = dl->VtxBuffer.Size;
+  dl->AddText(font, t.size_px, top_left, toImColor(t.color), begin, end);
+  dl->PopClipRect();
+
+  // vertical: rotate the new vertices 90 deg counter-clockwise (on screen) about the anchor
+  if (t.vertical) {
+    for (int i = v0; i < dl->VtxBuffer.Size; ++i) {
+      ImVec2& v = dl->VtxBuffer[i].pos;
+      const float dx = v.x - p.x, dy = v.y - p.y;
+      v = ImVec2(p.x + dy, p.y - dx);
+    }
+  }
+}
+
+void TextLayer::addOverlay(const viz::Overlay& overlay) {
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float px = overlay.font_px;
+  ImFont* font = pick(px);
+  const bool titled = !overlay.title.empty();
+
+  // explicit size from the text (auto-resize would lag one frame behind the content)
+  float text_w = 0;
+  for (const std::string& line : overlay.lines)
+    text_w = std::max(text_w, font->CalcTextSizeA(px, FLT_MAX, 0, line.c_str()).x);
+  if (titled)
+    text_w = std::max(text_w, font->CalcTextSizeA(px, FLT_MAX, 0, overlay.title.c_str()).x +
+                                  2 * style.FramePadding.x - 2 * style.WindowPadding.x);
+  const float n = static_cast<float>(overlay.lines.size());
+  const float title_h = titled ? px + 2 * style.FramePadding.y : 0;
+  const float body_h = n > 0 ? n * px + (n - 1) * style.ItemSpacing.y : 0;
+  const ImVec2 size(std::ceil(text_w + 2 * style.WindowPadding.x + 2),
+                    std::ceil(title_h + body_h + 2 * style.WindowPadding.y));
+
+  // pinned to the requested corner with a margin
+  const float margin = std::round(0.5f * px);
+  const ImVec2 pivot(overlay.corner.x > 0.5f ? 1.0f : 0.0f, overlay.corner.y > 0.5f ? 1.0f : 0.0f);
+  const ImVec2 pos(pivot.x > 0 ? width_ - margin : margin, pivot.y > 0 ? height_ - margin : margin);
+  ImGui::SetNextWindowPos(pos, ImGuiCond_Always, pivot);
+  ImGui::SetNextWindowSize(size, ImGuiCond_Always);
+  ImGui::SetNextWindowBgAlpha(0.6f);
+
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
+                                 ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoScrollbar |
+                                 ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoInputs |
+                                 ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav |
+                                 (titled ? 0 : ImGuiWindowFlags_NoTitleBar);
+  ImGui::PushFont(font);
+  ImGui::Begin((overlay.title + "###ambient_overlay").c_str(), nullptr, flags);
+  for (const std::string& line : overlay.lines) ImGui::TextUnformatted(line.c_str());
+  ImGui::End();
+  ImGui::PopFont();
+}
+
+}  // namespace ambient::render

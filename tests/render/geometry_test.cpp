@@ -1,0 +1,173 @@
+// Exact-pixel OSMesa checks of the geometry passes: clear, polygons, discs, panels, polylines.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "render/renderer.h"
+
+namespace ambient::render {
+namespace {
+
+constexpr int kW = 64, kH = 48;
+const viz::Color kWhite{1, 1, 1, 1};
+const viz::Color kRed{1, 0, 0, 1};
+
+// a frame with one panel mapping world units 1:1 onto pixels, y up from the bottom
+viz::Frame pixelFrame() {
+  viz::Frame f;
+  f.width = kW;
+  f.height = kH;
+  f.background = kWhite;
+  viz::Panel p;
+  p.viewport = {0, 0, kW, kH};
+  p.world = {0, kW, 0, kH};
+  f.panels.push_back(p);
+  return f;
+}
+
+bool is(const image::Image& img, int x, int y, int r, int g, int b) {
+  const uint8_t* p = img.pixel(x, y);
+  return p[0] == r && p[1] == g && p[2] == b && p[3] == 255;
+}
+bool isWhite(const image::Image& img, int x, int y) { return is(img, x, y, 255, 255, 255); }
+bool isRed(const image::Image& img, int x, int y) { return is(img, x, y, 255, 0, 0); }
+
+Renderer& renderer() {
+  static Renderer r(RenderOptions{kW, kH, 0});
+  return r;
+}
+
+TEST(Geometry, ClearColourReadsBackExactly) {
+  viz::Frame f = pixelFrame();
+  f.background = {51 / 255.0f, 102 / 255.0f, 153 / 255.0f, 1};
+  image::Image img = renderer().draw(f);
+  ASSERT_EQ(img.width, kW);
+  ASSERT_EQ(img.height, kH);
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) ASSERT_TRUE(is(img, x, y, 51, 102, 153)) << x << "," << y;
+}
+
+TEST(Geometry, AxisAlignedSquareCoversExactlyItsPixels) {
+  // world x in [10, 30], y in [8, 28] -> columns 10..29, image rows 48-28=20 .. 48-8-1=39
+  for (bool clockwise : {false, true}) {
+    viz::Frame f = pixelFrame();
+    viz::Polygon sq{{{10, 8}, {30, 8}, {30, 28}, {10, 28}}, kRed};
+    if (clockwise) std::reverse(sq.points.begin(), sq.points.end());
+    f.panels[0].items.push_back(sq);
+    image::Image img = renderer().draw(f);
+    for (int y = 0; y < kH; ++y)
+      for (int x = 0; x < kW; ++x) {
+        const bool inside = x >= 10 && x < 30 && y >= 20 && y < 40;
+        ASSERT_TRUE(inside ? isRed(img, x, y) : isWhite(img, x, y))
+            << x << "," << y << " clockwise=" << clockwise;
+      }
+  }
+}
+
+TEST(Geometry, ConcavePolygonHasSolidInteriorAndSoftEdge) {
+  // an L shape with a slanted edge: interior exact, far outside white, some edge pixels mixed
+  viz::Frame f = pixelFrame();
+  f.panels[0].items.push_back(viz::Polygon{{{8, 8}, {40, 8}, {40, 20}, {20, 20}, {14, 40}, {8, 40}}, kRed});
+  image::Image img = renderer().draw(f);
+  EXPECT_TRUE(isRed(img, 10, 30));   // world (10.5, 17.5)
+  EXPECT_TRUE(isRed(img, 35, 35));   // world (35.5, 12.5)
+  EXPECT_TRUE(isWhite(img, 30, 15));  // world (30.5, 32.5): the notch of the L
+  EXPECT_TRUE(isWhite(img, 50, 40));
+  int mixed = 0;
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      const uint8_t* p = img.pixel(x, y);
+      if (p[0] == 255 && p[1] > 0 && p[1] < 255) ++mixed;
+    }
+  EXPECT_GE(mixed, 6);  // the slanted edge is anti-aliased (outer half-pixel ramp)
+}
+
+TEST(Geometry, TranslucentPolygonBlendsOnceEverywhere) {
+  // no pixel (edge or seam between triangles) may be darker than a single blend
+  viz::Frame f = pixelFrame();
+  f.panels[0].items.push_back(
+      viz::Polygon{{{5, 5}, {50, 9}, {58, 40}, {30, 25}, {12, 44}}, {0, 0, 0, 0.5f}});
+  image::Image img = renderer().draw(f);
+  int darkest = 255;
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) darkest = std::min<int>(darkest, img.pixel(x, y)[0]);
+  EXPECT_GE(darkest, 127);
+  EXPECT_LE(darkest, 128);
+}
+
+TEST(Geometry, DiscNearTopLeftReadsBackTopLeft) {
+  // world (5, 43) is 5 px from the left and 5 px from the top
+  viz::Frame f = pixelFrame();
+  f.panels[0].items.push_back(viz::Disc{{5.5f, 42.5f}, 3, true, kRed});
+  image::Image img = renderer().draw(f);
+  EXPECT_TRUE(isRed(img, 5, 5));
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x)
+      if (x > 10 || y > 10) {
+        ASSERT_TRUE(isWhite(img, x, y)) << x << "," << y;
+      }
+}
+
+TEST(Geometry, DiscOutlineRingAndFill) {
+  viz::Frame f = pixelFrame();
+  // radius 12 world units (= px here), 3 px blue ring inside the edge
+  f.panels[0].items.push_back(viz::Disc{{32, 24}, 12, false, kRed, {0, 0, 1, 1}, 3});
+  image::Image img = renderer().draw(f);
+  EXPECT_TRUE(isRed(img, 32, 24));
+  EXPECT_TRUE(is(img, 32 + 10, 24, 0, 0, 255));  // centre at 10.5 px: inside the ring
+  EXPECT_TRUE(isWhite(img, 32 + 13, 24));
+}
+
+TEST(Geometry, PanelViewportRestrictsDrawing) {
+  // a huge polygon in a top-right quarter panel covers that quarter only
+  viz::Frame f = pixelFrame();
+  viz::Panel p;
+  p.viewport = {32, 0, 32, 24};
+  p.world = {-1, 1, -1, 1};
+  p.items.push_back(viz::Polygon{{{-5, -5}, {5, -5}, {5, 5}, {-5, 5}}, kRed});
+  f.panels = {p};
+  image::Image img = renderer().draw(f);
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      const bool inside = x >= 32 && y < 24;
+      ASSERT_TRUE(inside ? isRed(img, x, y) : isWhite(img, x, y)) << x << "," << y;
+    }
+}
+
+TEST(Geometry, PanelMapsWorldAndFillsBackground) {
+  // world (0.5, 0.5) of a [0,1]^2 panel in the bottom-left quarter is its centre pixel
+  viz::Frame f = pixelFrame();
+  viz::Panel p;
+  p.viewport = {0, 24, 32, 24};
+  p.world = {0, 1, 0, 1};
+  p.background = {0, 0, 1, 1};
+  p.items.push_back(viz::Disc{{0.5f, 0.5f}, 2, true, kRed});
+  f.panels = {p};
+  image::Image img = renderer().draw(f);
+  EXPECT_TRUE(isRed(img, 16, 36));
+  EXPECT_TRUE(is(img, 1, 25, 0, 0, 255));
+  EXPECT_TRUE(is(img, 31, 47, 0, 0, 255));
+  EXPECT_TRUE(isWhite(img, 32, 36));
+  EXPECT_TRUE(isWhite(img, 16, 23));
+}
+
+TEST(Geometry, UnclippedPanelDrawsOutsideItsViewport) {
+  viz::Frame f = pixelFrame();
+  viz::Panel p;
+  p.viewport = {16, 12, 32, 24};
+  p.world = {0, 32, 0, 24};
+  p.clip = false;
+  p.items.push_back(viz::Disc{{-4, 12}, 3, true, kRed});  // 4 px left of the viewport
+  f.panels = {p};
+  image::Image img = renderer().draw(f);
+  EXPECT_TRUE(isRed(img, 12, 24));
+}
+
+TEST(Geometry, WrongFrameSizeThrows) {
+  viz::Frame f = pixelFrame();
+  f.width = kW + 1;
+  EXPECT_THROW(renderer().draw(f), RenderError);
+}
+
+}  // namespace
+}  // namespace ambient::render
