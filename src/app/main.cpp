@@ -1,2 +1,138 @@
-// placeholder until the CLI lands
-int main() { return 0; }
+// ambient: simulate agents coupled through an ambient medium and render them headless.
+// The CLI: parses options, runs a subcommand, maps errors onto exit codes (errors.h).
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+
+#include "app/commands.h"
+#include "app/errors.h"
+#include "image/image_error.h"
+#include "output/sink.h"
+#include "render/renderer.h"
+#include "scene/scene_error.h"
+
+using namespace ambient;
+using namespace ambient::app;
+
+namespace {
+
+void addSceneArgs(CLI::App* cmd, SceneArgs& a) {
+  cmd->add_option("scene", a.scene, "Scene file (.toml)")->required();
+  cmd->add_option("--set", a.sets,
+                  "Override a scene key, e.g. --set platform.M=2.5 --set beanie.1.phi=0.8 "
+                  "([[arrays]] numbered from 1)")
+      ->take_all()
+      ->allow_extra_args(false);
+  cmd->add_flag("-q,--quiet", a.quiet, "No progress bar or notes");
+}
+
+CLI::App* addRender(CLI::App& app, RenderArgs& a) {
+  auto* c = app.add_subcommand("render", "Render a scene to an MP4 video, a PNG still or a PNG sequence");
+  addSceneArgs(c, a);
+  c->add_option("-o,--output", a.output,
+                "out.mp4 (H.264 video), out.png (a still) or out/frames/ (PNG sequence)")
+      ->required();
+  c->add_option("--at", a.at, "Still: simulated time in s (default: [render] at, else t_end)");
+  c->add_option("--width", a.width, "Width in px (videos are rounded up to even)");
+  c->add_option("--height", a.height, "Height in px");
+  c->add_option("--fps", a.fps, "Frames per second of video");
+  c->add_option("--frames", a.frames, "Render frames A..B-1 only, e.g. --frames 0:60 (A: or :B too)");
+  c->add_option("--crf", a.crf, "x264 constant rate factor 0..51 (default 20; lower is better)");
+  c->add_option("--preset", a.preset, "x264 preset, ultrafast..veryslow (default veryfast; medium for finals)");
+  return c;
+}
+
+CLI::App* addSimulate(CLI::App& app, SimulateArgs& a) {
+  auto* c = app.add_subcommand("simulate", "Simulate a scene and write its data as CSV (no rendering)");
+  addSceneArgs(c, a);
+  c->add_option("--csv", a.csv, "Per-sample table");
+  c->add_option("--every", a.every, "Seconds between rows (default 0.1)");
+  c->add_option("--vortices-csv", a.vortices_csv, "Vortex scenes: t, k, x, y, kappa per vortex and sample");
+  c->add_option("--ejections-csv", a.ejections_csv, "Vortex scenes: t, gamma, alpha per ejection");
+  c->add_flag("--metric", a.metric, "Report the [sweep] metric of this single point instead");
+  return c;
+}
+
+CLI::App* addSweep(CLI::App& app, SweepArgs& a) {
+  auto* c = app.add_subcommand("sweep", "Run the scene's [sweep] and write the metric per value as CSV");
+  addSceneArgs(c, a);
+  c->add_option("--csv", a.csv, "Output table")->required();
+  c->add_option("-j,--jobs", a.jobs, "Parallel runs (default: all cores)")->check(CLI::NonNegativeNumber);
+  return c;
+}
+
+CLI::App* addCompare(CLI::App& app, CompareArgs& a) {
+  auto* c = app.add_subcommand("compare", "Compare two PNGs; exit 0 if they match within tolerance, 1 if not");
+  c->add_option("expected", a.expected, "Reference PNG")->required();
+  c->add_option("actual", a.actual, "PNG to check")->required();
+  c->add_option("--diff", a.diff, "Write a difference image here");
+  c->add_option("--max-abs", a.max_abs, "A pixel fails if a channel differs by more (default 2)");
+  c->add_option("--max-fraction", a.max_fraction, "Images fail if more pixels fail (default 0.0005)");
+  return c;
+}
+
+CLI::App* addBench(CLI::App& app, BenchArgs& a) {
+  auto* c = app.add_subcommand("bench", "Benchmarks: print timings (never part of the tests)");
+  c->add_option("what", a.what, "all | render | still | sweep | vortex")
+      ->check(CLI::IsMember({"all", "render", "still", "sweep", "vortex"}));
+  c->add_option("--frames", a.frames, "Frames of the render benchmark (default 300)");
+  c->add_option("--width", a.width, "Width in px (default 1920)");
+  c->add_option("--height", a.height, "Height in px (default 1080)");
+  c->add_option("--scene", a.scene, "Scene to render (default: the default scene)");
+  c->add_option("--preset", a.preset, "x264 preset (default veryfast)");
+  c->add_option("--crf", a.crf, "x264 crf (default 20)");
+  return c;
+}
+
+int fail(int code, const std::string& message) {
+  std::fprintf(stderr, "ambient: %s\n", message.c_str());
+  return code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"ambient: agents coupled through an ambient medium, simulated and rendered headless"};
+  app.set_version_flag("--version", std::string("ambient ") + AMBIENT_VERSION);
+  app.require_subcommand(1);
+  RenderArgs render;
+  SimulateArgs simulate;
+  SweepArgs sweep;
+  CompareArgs compare;
+  BenchArgs bench;
+  auto* c_render = addRender(app, render);
+  auto* c_simulate = addSimulate(app, simulate);
+  auto* c_sweep = addSweep(app, sweep);
+  auto* c_compare = addCompare(app, compare);
+  auto* c_bench = addBench(app, bench);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kOk : kBadInput;
+  }
+
+  try {
+    if (c_render->parsed()) return runRender(render);
+    if (c_simulate->parsed()) return runSimulate(simulate);
+    if (c_sweep->parsed()) return runSweep(sweep);
+    if (c_compare->parsed()) return runCompare(compare);
+    if (c_bench->parsed()) return runBench(bench);
+  } catch (const scene::SceneError& e) {
+    return fail(kBadInput, e.what());
+  } catch (const UsageError& e) {
+    return fail(kBadInput, e.what());
+  } catch (const SimulationError& e) {
+    return fail(kSimulationFailed, e.what());
+  } catch (const image::ImageError& e) {
+    return fail(c_compare->parsed() ? kBadInput : kOutputFailed, e.what());
+  } catch (const render::RenderError& e) {
+    return fail(kOutputFailed, std::string("rendering failed: ") + e.what());
+  } catch (const output::EncodeError& e) {
+    return fail(kOutputFailed, std::string("writing output failed: ") + e.what());
+  } catch (const std::exception& e) {
+    return fail(kOutputFailed, e.what());
+  }
+  return kOk;
+}

@@ -75,6 +75,34 @@ struct SweepSpec {
   double t_max = 5000;               // cap, s
 };
 
+// one panel of a [figure]: a plot or a picture of the system
+struct PanelSpec {
+  std::string kind = "timeseries";   // timeseries | sweep | paths | snapshot
+  std::string title, xlabel, ylabel;
+  bool xlog = false, ylog = false;
+  std::vector<double> xlim, ylim;    // empty = automatic
+  std::vector<std::string> series;   // timeseries: CSV columns against t ("J_RW1", "theta1")
+  std::vector<std::string> labels;   // legend entries (default: series or family values)
+  std::vector<std::string> set;      // overrides for this panel's runs ("beanie.1.C=0.5")
+  std::string family;                // one run per value of this key (timeseries, paths)
+  std::vector<double> values;        // its values
+  std::vector<std::string> marks;    // sweep: vertical lines: omega_nat, omega_mod
+  std::vector<double> t;             // [t0, t1] window of the runs (default [0, t_end])
+  double at = -1;                    // snapshot: time, s (< 0: t_end)
+  std::string y = "xi_mean";         // sweep: metric column plotted ("theta_inf": all headings)
+  std::string x = "";                // sweep: "M/m" plots platform.M over beanie 1's m
+};
+
+// [figure]: a still built of panels (plots, snapshots) for a paper or slides
+struct FigureSpec {
+  bool present = false;
+  double width_in = 6.4, height_in = 4.8;  // inches
+  double dpi = 150;                        // px per inch
+  std::string title;
+  int columns = 0;                         // panels per row; 0 = all in one row
+  std::vector<PanelSpec> panels;
+};
+
 struct SceneSpec {
   std::string path;                  // file it came from
   std::string title;
@@ -85,6 +113,7 @@ struct SceneSpec {
   RenderSpec render;
   ViewSpec view;
   SweepSpec sweep;
+  FigureSpec figure;
   std::vector<std::string> overrides;   // the --set options applied, in order
 };
 

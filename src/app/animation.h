@@ -1,0 +1,30 @@
+#pragma once
+// An animation turns a scene into frames at increasing times: it owns the running simulation
+// and the view that draws it (sim + viz, no GL). The runner calls frameAt on its simulation
+// thread and hands the frames to the renderer.
+#include <memory>
+
+#include "app/timeline.h"
+#include "scene/scene_spec.h"
+#include "viz/frame.h"
+
+namespace ambient::app {
+
+class Animation {
+ public:
+  virtual ~Animation() = default;
+  // Simulates once over [0, t_last] on the timeline's sample grid to learn the extent of the
+  // run (so the camera can stay still). Throws SimulationError.
+  virtual void prepare(double t_last) = 0;
+  // Advances the simulation to t (non-decreasing across calls), recording trail samples on the
+  // way, and describes the picture at t. Throws SimulationError naming the time.
+  virtual viz::Frame frameAt(double t) = 0;
+  // Simulation cost so far, for the benchmark.
+  virtual long rhsEvaluations() const = 0;
+};
+
+// The animation for the scene's system, drawing at width × height px.
+std::unique_ptr<Animation> makeAnimation(const scene::SceneSpec& spec, const Timeline& timeline,
+                                         int width, int height);
+
+}  // namespace ambient::app

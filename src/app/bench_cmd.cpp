@@ -1,0 +1,195 @@
+// `ambient bench`: timings, printed (benchmarks are never part of the tests).
+//   render  300 frames of the default scene at 1920×1080, 30 fps: ms per stage, end-to-end fps,
+//           beside libx264 alone at the same preset and crf
+//   still   a 1080p PNG still, process start to exit
+//   sweep   the 71-point frequency sweep at T = 400, rtol 1e-10
+//   vortex  velocity evaluation ns/N², the 50-ejection PD run, a 1080p frame with 60×34 arrows
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include "app/animation.h"
+#include "app/commands.h"
+#include "app/errors.h"
+#include "output/mp4_sink.h"
+#include "render/renderer.h"
+#include "scene/load_scene.h"
+#include "sim/beanie_bench.h"
+#include "sim/beanie_system.h"
+#include "sim/vortex_bench.h"
+#include "sim/vortex_system.h"
+#include "viz/vortex_view.h"
+
+extern char** environ;
+
+namespace ambient::app {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+std::string sceneFor(const BenchArgs& a) { return a.scene.empty() ? defaultScenePath() : a.scene; }
+
+std::vector<std::string> sizeOverrides(const BenchArgs& a) {
+  return {"render.width=" + std::to_string(a.width), "render.height=" + std::to_string(a.height),
+          "render.fps=30", "render.preset=\"" + a.preset + "\"", "render.crf=" + std::to_string(a.crf)};
+}
+
+// per-stage costs measured one stage at a time, on this thread
+void benchStages(const BenchArgs& a, const scene::SceneSpec& spec) {
+  const Timeline tl = Timeline::of(spec);
+  const int n = std::min(a.frames, tl.frames);
+  // simulate alone: the same sample grid the animation walks
+  auto t0 = Clock::now();
+  {
+    sim::BeanieRun run(spec.beanie, spec.simulate.integrator());
+    for (long k = 0; k <= static_cast<long>(n - 1) * tl.substeps; ++k) run.advanceTo(tl.sampleTime(k));
+  }
+  const double sim_ms = msSince(t0) / n;
+  // simulate + build frames
+  auto anim = makeAnimation(spec, tl, spec.render.width, spec.render.height);
+  anim->prepare(tl.t_end);
+  std::vector<viz::Frame> frames;
+  t0 = Clock::now();
+  for (int i = 0; i < n; ++i) frames.push_back(anim->frameAt(tl.frameTime(i)));
+  const double build_ms = msSince(t0) / n - sim_ms;
+  // draw and read back
+  setenv("LP_NUM_THREADS", "1", 0);
+  render::Renderer renderer({spec.render.width, spec.render.height, spec.render.msaa});
+  image::Image img;
+  double draw = 0, read = 0;
+  std::vector<image::Image> images;
+  for (int i = 0; i < n; ++i) {
+    renderer.draw(frames[i], img);
+    draw += renderer.lastDrawMs();
+    read += renderer.lastReadbackMs();
+    if (i % 10 == 0) images.push_back(img);
+  }
+  // encode (convert + x264) on the sink's thread
+  const std::string tmp = (std::filesystem::temp_directory_path() / "ambient_bench_stage.mp4").string();
+  output::Mp4Options o{spec.render.width, spec.render.height, 30, a.crf, a.preset};
+  double encode_ms = 0;
+  {
+    output::Mp4Sink sink(tmp, o);
+    for (int i = 0; i < n; ++i) sink.write(images[(i / 10) % images.size()], i);
+    sink.finish();
+    const output::Mp4Stats st = sink.stats();
+    encode_ms = (st.convert_ms + st.encode_ms) / std::max<long>(1, st.frames);
+    std::printf("  encode     %7.2f ms/frame  (RGBA->yuv420p %.2f, x264 %.2f)\n", encode_ms,
+                st.convert_ms / st.frames, st.encode_ms / st.frames);
+  }
+  std::filesystem::remove(tmp);
+  std::printf("  simulate   %7.2f ms/frame\n  build      %7.2f ms/frame\n", sim_ms, build_ms);
+  std::printf("  draw       %7.2f ms/frame\n  read back  %7.2f ms/frame\n", draw / n, read / n);
+}
+
+void benchRender(const BenchArgs& a) {
+  const std::string scene = sceneFor(a);
+  const scene::SceneSpec spec = scene::loadScene(scene, sizeOverrides(a));
+  std::printf("render: %s, %d frames at %dx%d, 30 fps, preset %s, crf %d\n", scene.c_str(),
+              a.frames, a.width, a.height, a.preset.c_str(), a.crf);
+  benchStages(a, spec);
+  // end to end: the real pipeline (threads, queues, encoder) into a real file
+  RenderArgs r;
+  r.scene = scene;
+  r.sets = sizeOverrides(a);
+  r.output = (std::filesystem::temp_directory_path() / "ambient_bench.mp4").string();
+  r.frames = "0:" + std::to_string(std::min(a.frames, Timeline::of(spec).frames));
+  r.quiet = true;
+  const auto t0 = Clock::now();
+  runRender(r);
+  const double e2e_fps = a.frames / (msSince(t0) / 1000);
+  std::filesystem::remove(r.output);
+  const double x264_fps = output::benchmarkX264(a.width, a.height, a.frames, 30, a.crf, a.preset);
+  std::printf("  end to end %7.1f fps\n  x264 alone %7.1f fps  (end to end = %.0f %% of x264 alone)\n",
+              e2e_fps, x264_fps, 100 * e2e_fps / x264_fps);
+}
+
+void benchStill(const BenchArgs& a) {
+  // a fresh process, as a user runs it: start to exit
+  const std::string exe = std::filesystem::read_symlink("/proc/self/exe").string();
+  const std::string out = (std::filesystem::temp_directory_path() / "ambient_bench_still.png").string();
+  const std::string scene = sceneFor(a);
+  std::vector<std::string> argv_s = {exe, "render", scene, "-o", out, "--width", "1920", "--height", "1080", "-q"};
+  std::vector<char*> argv;
+  for (auto& s : argv_s) argv.push_back(s.data());
+  argv.push_back(nullptr);
+  double best = 1e9;
+  for (int rep = 0; rep < 3; ++rep) {
+    const auto t0 = Clock::now();
+    pid_t pid;
+    if (posix_spawn(&pid, exe.c_str(), nullptr, nullptr, argv.data(), environ) != 0)
+      throw UsageError("cannot start " + exe);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    best = std::min(best, msSince(t0));
+  }
+  std::filesystem::remove(out);
+  std::printf("still: 1920x1080 PNG of %s, process start to exit: %.0f ms (best of 3)\n",
+              scene.c_str(), best);
+}
+
+void benchSweep() {
+  const sim::SweepBenchmark b = sim::benchmarkFrequencySweep(0);
+  std::printf("sweep: %d-point frequency sweep, T = 400, rtol 1e-10: %.2f s wall, %ld RHS evaluations, %d failed\n",
+              b.points, b.wall_seconds, b.rhs_evaluations, b.failed);
+}
+
+void benchVortex() {
+  for (int n : {100, 500, 2000}) {
+    const sim::VortexBenchResult r = sim::benchmarkVortexVelocity(n, n <= 100 ? 20000 : n <= 500 ? 1000 : 60);
+    std::printf("vortex: velocity of N = %4d: %.2f ns x N^2 per evaluation\n", n, r.ns_per_pair);
+  }
+  std::printf("vortex: 50-ejection PD run (thesis gains, rtol 1e-8): %.3f s\n", sim::benchmarkPdRun());
+  // a 1080p flow-field frame with a 60×34 arrow grid around a cylinder and 40 vortices
+  scene::SceneSpec spec;
+  spec.system = scene::SystemKind::Vortex;
+  spec.view.arrows_x = 60;
+  spec.view.arrows_y = 34;
+  spec.view.overlay = false;
+  spec.render.width = 1920;
+  spec.render.height = 1080;
+  std::vector<double> x, y, k;
+  for (int i = 0; i < 40; ++i) {
+    x.push_back(1.6 + 0.2 * i);
+    y.push_back((i % 2 ? 0.3 : -0.3));
+    k.push_back(i % 2 ? -0.5 : 0.5);
+  }
+  const sim::VortexState s(spec.vortex.body, {0, 0}, 0, {0.1, 0}, x, y, k);
+  viz::VortexView view(spec, 1920, 1080);
+  setenv("LP_NUM_THREADS", "1", 0);
+  render::Renderer renderer({1920, 1080, 0});
+  image::Image img;
+  double build = 0, draw = 0;
+  const int reps = 30;
+  for (int i = 0; i < reps; ++i) {
+    const auto t0 = Clock::now();
+    const viz::Frame f = view.build(0, s);
+    build += msSince(t0);
+    const auto t1 = Clock::now();
+    renderer.draw(f, img);
+    draw += msSince(t1);
+  }
+  std::printf("vortex: 1080p frame with 60x34 arrows: build %.2f ms, draw + read back %.2f ms\n",
+              build / reps, draw / reps);
+}
+
+}  // namespace
+
+int runBench(const BenchArgs& a) {
+  if (a.what == "all" || a.what == "render") benchRender(a);
+  if (a.what == "all" || a.what == "still") benchStill(a);
+  if (a.what == "all" || a.what == "sweep") benchSweep();
+  if (a.what == "all" || a.what == "vortex") benchVortex();
+  return kOk;
+}
+
+std::string defaultScenePath() { return std::string(AMBIENT_SOURCE_DIR) + "/scenes/beanie_passive.toml"; }
+
+}  // namespace ambient::app

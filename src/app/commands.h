@@ -1,0 +1,62 @@
+#pragma once
+// The subcommands. Each returns an exit code (see errors.h) or throws SceneError, UsageError,
+// SimulationError, RenderError or EncodeError, which main maps onto exit codes.
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ambient::app {
+
+// what every scene-reading command shares
+struct SceneArgs {
+  std::string scene;               // path of the .toml file
+  std::vector<std::string> sets;   // --set key=value, in order
+  bool quiet = false;
+};
+
+struct RenderArgs : SceneArgs {
+  std::string output;              // .mp4 video, .png still, or a directory ending in '/'
+  std::optional<double> at;        // still: simulated time, s
+  std::optional<int> width, height;
+  std::optional<double> fps;
+  std::string frames;              // "A:B": frames A..B-1 of the sequence
+  std::optional<int> crf;
+  std::string preset;
+};
+int runRender(const RenderArgs& args);
+
+struct SimulateArgs : SceneArgs {
+  std::string csv;                 // per-sample table (required unless --metric)
+  double every = 0;                // s between rows; 0 = the default 0.1 s
+  std::string vortices_csv, ejections_csv;
+  bool metric = false;             // print the [sweep] metric of this single point
+};
+int runSimulate(const SimulateArgs& args);
+
+struct SweepArgs : SceneArgs {
+  std::string csv;
+  int jobs = 0;                    // 0 = all cores
+};
+int runSweep(const SweepArgs& args);
+
+struct CompareArgs {
+  std::string expected, actual, diff;
+  int max_abs = 2;
+  double max_fraction = 0.0005;
+};
+int runCompare(const CompareArgs& args);
+
+struct BenchArgs {
+  std::string what = "all";        // all | render | sweep | vortex | still
+  int frames = 300;
+  int width = 1920, height = 1080;
+  std::string scene;               // default: the default scene
+  std::string preset = "veryfast";
+  int crf = 20;
+};
+int runBench(const BenchArgs& args);
+
+// the scene rendered by scripts/demo and benchmarked by default
+std::string defaultScenePath();
+
+}  // namespace ambient::app

@@ -1,0 +1,50 @@
+// CSV output through a temporary file.
+#include "app/csv_writer.h"
+
+#include <cerrno>
+#include <cstring>
+
+#include "app/errors.h"
+
+namespace ambient::app {
+
+std::string formatNumber(double x) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.10g", x);
+  return buf;
+}
+
+CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& header)
+    : temp_(path), columns_(header.size()) {
+  file_ = std::fopen(temp_.path().c_str(), "w");
+  if (!file_) throw UsageError("cannot write " + path + ": " + std::strerror(errno));
+  rowText(header);
+}
+
+CsvWriter::~CsvWriter() {
+  if (file_) std::fclose(file_);
+}
+
+void CsvWriter::rowText(const std::vector<std::string>& cells) {
+  for (size_t i = 0; i < cells.size(); ++i) {
+    std::fputs(cells[i].c_str(), file_);
+    std::fputc(i + 1 < cells.size() ? ',' : '\n', file_);
+  }
+}
+
+void CsvWriter::row(const std::vector<double>& values) {
+  std::vector<std::string> cells;
+  cells.reserve(values.size());
+  for (double v : values) cells.push_back(formatNumber(v));
+  rowText(cells);
+}
+
+void CsvWriter::commit() {
+  const bool ok = std::fflush(file_) == 0 && !std::ferror(file_);
+  std::fclose(file_);
+  file_ = nullptr;
+  if (!ok) throw UsageError("writing " + temp_.finalPath() + " failed: " + std::strerror(errno));
+  temp_.commit();
+}
+
+}  // namespace ambient::app

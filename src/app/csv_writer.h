@@ -1,0 +1,31 @@
+#pragma once
+// CSV files written through a temporary name and renamed when complete, so an interrupted or
+// failed run never leaves a truncated table under the final name.
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "image/atomic_file.h"
+
+namespace ambient::app {
+
+class CsvWriter {
+ public:
+  // Opens a temporary file beside `path` and writes the header row. Throws UsageError if the
+  // directory is not writable.
+  CsvWriter(const std::string& path, const std::vector<std::string>& header);
+  ~CsvWriter();
+  void row(const std::vector<double>& values);   // %.10g each
+  void rowText(const std::vector<std::string>& cells);
+  void commit();                                 // flush, close, rename into place
+
+ private:
+  image::TempFile temp_;
+  std::FILE* file_ = nullptr;
+  size_t columns_;
+};
+
+std::string formatNumber(double x);
+
+}  // namespace ambient::app

@@ -1,0 +1,29 @@
+#pragma once
+// Exit codes and the errors the CLI maps onto them.
+#include <stdexcept>
+#include <string>
+
+namespace ambient::app {
+
+enum ExitCode : int {
+  kOk = 0,
+  kMismatch = 1,        // compare: images differ beyond the tolerance
+  kBadInput = 2,        // bad scene file, option or input image
+  kSimulationFailed = 3,
+  kOutputFailed = 4,    // rendering or encoding failed
+  kInterrupted = 130,   // stopped by SIGINT/SIGTERM (a valid shorter output may remain)
+};
+
+// A bad command-line option (exit 2).
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The simulation stopped (non-finite state, vortex inside the body...): says when and why.
+class SimulationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace ambient::app

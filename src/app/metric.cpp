@@ -1,0 +1,37 @@
+// Metrics of a scene point: mean forward speed (Figs 3.5, 3.6) or asymptotic headings (Fig 4.3).
+#include "app/metric.h"
+
+#include "app/errors.h"
+#include "sim/beanie_metrics.h"
+
+namespace ambient::app {
+
+std::vector<std::string> metricColumns(const scene::SceneSpec& spec) {
+  if (spec.sweep.metric == "mean_forward_speed") return {"xi_mean", "T"};
+  std::vector<std::string> cols;
+  for (size_t i = 0; i < spec.beanie.beanies.size(); ++i)
+    cols.push_back("theta" + std::to_string(i + 1) + "_inf");
+  for (const char* c : {"dtheta", "t_settle", "converged"}) cols.push_back(c);
+  return cols;
+}
+
+std::vector<double> evaluateMetric(const scene::SceneSpec& spec) {
+  const scene::SweepSpec& w = spec.sweep;
+  const sim::IntegratorOptions opts = spec.simulate.integrator();
+  if (w.metric == "mean_forward_speed") {
+    const auto frame = w.frame == "world" ? sim::SpeedFrame::World : sim::SpeedFrame::Platform;
+    const sim::ForwardSpeedResult r =
+        sim::meanForwardSpeed(spec.beanie, opts, w.T, w.periods, frame, w.beanie - 1);
+    if (!r.ok) throw SimulationError(spec.path + ": " + r.error);
+    return {r.xi_mean, r.T};
+  }
+  const sim::HeadingsResult r = sim::asymptoticHeadings(spec.beanie, opts, w.tol, w.t_max);
+  if (!r.ok) throw SimulationError(spec.path + ": " + r.error);
+  std::vector<double> out = r.theta_inf;
+  out.push_back(r.dtheta);
+  out.push_back(r.t_settle);
+  out.push_back(r.converged ? 1 : 0);
+  return out;
+}
+
+}  // namespace ambient::app

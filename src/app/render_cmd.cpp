@@ -1,0 +1,184 @@
+// `ambient render`: scene -> frames -> PNG still, PNG sequence or MP4.
+//
+// Threads: the simulation thread advances the model and builds plain-data frames into a small
+// blocking queue; this thread owns the GL context and draws them; the MP4 sink encodes on its
+// own thread behind another bounded queue. Memory stays flat whatever the length.
+#include <cstdlib>
+#include <exception>
+#include <thread>
+
+#include "app/animation.h"
+#include "app/commands.h"
+#include "app/errors.h"
+#include "app/progress.h"
+#include "app/signals.h"
+#include "output/bounded_queue.h"
+#include "output/mp4_sink.h"
+#include "output/png_sink.h"
+#include "render/renderer.h"
+#include "scene/load_scene.h"
+
+namespace ambient::app {
+namespace {
+
+enum class OutputKind { Still, Sequence, Video };
+
+OutputKind outputKind(const std::string& path) {
+  auto ends = [&](const char* s) {
+    const std::string e(s);
+    return path.size() >= e.size() && path.compare(path.size() - e.size(), e.size(), e) == 0;
+  };
+  if (ends("/")) return OutputKind::Sequence;
+  if (ends(".mp4")) return OutputKind::Video;
+  if (ends(".png")) return OutputKind::Still;
+  throw UsageError("cannot tell what to write from '" + path +
+                   "': use a .mp4 video, a .png still, or a directory ending in '/'");
+}
+
+// command-line render options become scene overrides, so the scene validates them too
+std::vector<std::string> overridesFor(const RenderArgs& a) {
+  std::vector<std::string> sets = a.sets;
+  if (a.width) sets.push_back("render.width=" + std::to_string(*a.width));
+  if (a.height) sets.push_back("render.height=" + std::to_string(*a.height));
+  if (a.fps) sets.push_back("render.fps=" + std::to_string(*a.fps));
+  if (a.crf) sets.push_back("render.crf=" + std::to_string(*a.crf));
+  if (!a.preset.empty()) sets.push_back("render.preset=\"" + a.preset + "\"");
+  return sets;
+}
+
+// "A:B", "A:" or ":B" -> [first, last) within [0, frames)
+std::pair<int, int> frameRange(const std::string& text, int frames) {
+  if (text.empty()) return {0, frames};
+  const size_t colon = text.find(':');
+  if (colon == std::string::npos) throw UsageError("--frames expects A:B (got '" + text + "')");
+  try {
+    const std::string a = text.substr(0, colon), b = text.substr(colon + 1);
+    const int first = a.empty() ? 0 : std::stoi(a);
+    const int last = b.empty() ? frames : std::stoi(b);
+    if (first < 0 || last > frames || first >= last)
+      throw UsageError("--frames " + text + " is outside the scene's 0:" + std::to_string(frames) +
+                       " frames");
+    return {first, last};
+  } catch (const std::logic_error&) {
+    throw UsageError("--frames expects whole numbers A:B (got '" + text + "')");
+  }
+}
+
+void renderStill(const scene::SceneSpec& spec, const RenderArgs& args) {
+  const Timeline tl = Timeline::of(spec);
+  const double t = args.at.value_or(spec.render.at.value_or(spec.simulate.t_end));
+  auto anim = makeAnimation(spec, tl, spec.render.width, spec.render.height);
+  anim->prepare(std::max(t, tl.t_end));
+  const viz::Frame frame = anim->frameAt(t);
+  render::Renderer renderer({spec.render.width, spec.render.height, spec.render.msaa});
+  auto sink = output::makePngSink(args.output);
+  sink->write(renderer.draw(frame), 0);
+  sink->finish();
+}
+
+struct Queued {
+  int index;
+  viz::Frame frame;
+};
+
+int renderFrames(const scene::SceneSpec& spec, const RenderArgs& args, OutputKind kind) {
+  const Timeline tl = Timeline::of(spec);
+  const auto [first, last] = frameRange(args.frames, tl.frames);
+  const int w = spec.render.width, h = spec.render.height;
+
+  // while x264 has both cores, one llvmpipe thread draws fastest (unless the user chose)
+  if (kind == OutputKind::Video && spec.render.msaa == 0) setenv("LP_NUM_THREADS", "1", 0);
+  auto anim = makeAnimation(spec, tl, w, h);
+  anim->prepare(tl.t_end);
+  render::Renderer renderer({w, h, spec.render.msaa});
+
+  std::unique_ptr<output::FrameSink> sink;
+  if (kind == OutputKind::Video) {
+    output::Mp4Options o;
+    o.width = w;
+    o.height = h;
+    o.fps = static_cast<int>(std::lround(spec.render.fps));
+    o.crf = spec.render.crf;
+    o.preset = spec.render.preset;
+    sink = output::makeMp4Sink(args.output, o);
+  } else {
+    const auto level = spec.render.png == "small" ? image::PngLevel::Small : image::PngLevel::Fast;
+    sink = output::makePngSequenceSink(args.output, level, 2);
+  }
+
+  // the simulation thread: frames in order into a bounded queue, stopping on a signal
+  output::BoundedQueue<Queued> queue(4);
+  std::exception_ptr sim_error;
+  std::thread producer([&] {
+    try {
+      for (int i = 0; i < last && !stopRequested(); ++i) {
+        viz::Frame f = anim->frameAt(tl.frameTime(i));
+        if (i >= first && !queue.push({i, std::move(f)})) break;
+      }
+    } catch (...) {
+      sim_error = std::current_exception();
+    }
+    queue.close();
+  });
+
+  // this thread: draw and hand each image to the sink
+  Progress progress("rendering", last - first, args.quiet);
+  int written = 0;
+  try {
+    image::Image img;
+    while (auto item = queue.pop()) {
+      renderer.draw(item->frame, img);
+      sink->write(img, kind == OutputKind::Video ? item->index - first : item->index);
+      progress.update(++written);
+    }
+  } catch (...) {
+    queue.cancel();
+    producer.join();
+    sink->abort();
+    throw;
+  }
+  producer.join();
+  progress.finish();
+  if (sim_error) {
+    sink->abort();
+    std::rethrow_exception(sim_error);
+  }
+  if (written == 0) {
+    sink->abort();
+    return stopRequested() ? kInterrupted : kOk;
+  }
+  sink->finish();
+  if (stopRequested()) {
+    note(false, "interrupted: " + args.output + " holds the first " + std::to_string(written) +
+                    " of " + std::to_string(last - first) + " frames");
+    return kInterrupted;
+  }
+  return kOk;
+}
+
+}  // namespace
+
+int runRender(const RenderArgs& args) {
+  const OutputKind kind = outputKind(args.output);
+  scene::SceneSpec spec = scene::loadScene(args.scene, overridesFor(args));
+  // H.264 in yuv420p needs even sizes: round up and say so
+  if (kind == OutputKind::Video && (spec.render.width % 2 || spec.render.height % 2)) {
+    const int w = spec.render.width + spec.render.width % 2;
+    const int h = spec.render.height + spec.render.height % 2;
+    note(args.quiet, "H.264 needs even dimensions: rendering " + std::to_string(w) + "x" +
+                         std::to_string(h) + " instead of " + std::to_string(spec.render.width) +
+                         "x" + std::to_string(spec.render.height));
+    spec.render.width = w;
+    spec.render.height = h;
+  }
+  installStopHandlers();
+  if (kind == OutputKind::Still) {
+    if (!args.frames.empty()) throw UsageError("--frames applies to videos and PNG sequences, not a .png still");
+    renderStill(spec, args);
+    return kOk;
+  }
+  if (args.at) throw UsageError("--at applies to a .png still; for a part of a video use --frames A:B");
+  return renderFrames(spec, args, kind);
+}
+
+}  // namespace ambient::app

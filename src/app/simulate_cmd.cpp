@@ -1,0 +1,51 @@
+// `ambient simulate`: the run as a CSV table (no GL), or the [sweep] metric of one point.
+#include <cmath>
+#include <cstdio>
+
+#include "app/commands.h"
+#include "app/csv_writer.h"
+#include "app/errors.h"
+#include "app/metric.h"
+#include "app/simulate_tables.h"
+#include "scene/load_scene.h"
+
+namespace ambient::app {
+namespace {
+
+void printMetric(const scene::SceneSpec& spec, const std::string& csv) {
+  const std::vector<std::string> cols = metricColumns(spec);
+  const std::vector<double> values = evaluateMetric(spec);
+  if (!csv.empty()) {
+    CsvWriter out(csv, cols);
+    out.row(values);
+    out.commit();
+    return;
+  }
+  for (size_t i = 0; i < cols.size(); ++i)
+    std::printf("%s = %s\n", cols[i].c_str(), formatNumber(values[i]).c_str());
+}
+
+}  // namespace
+
+int runSimulate(const SimulateArgs& args) {
+  const scene::SceneSpec spec = scene::loadScene(args.scene, args.sets);
+  if (args.metric) {
+    if (!spec.sweep.present)
+      throw UsageError("--metric needs a [sweep] section in " + args.scene + " naming the metric");
+    printMetric(spec, args.csv);
+    return kOk;
+  }
+  if (args.csv.empty()) throw UsageError("simulate needs --csv PATH (or --metric)");
+  if (args.every < 0 || !std::isfinite(args.every)) throw UsageError("--every must be > 0");
+  const double every = args.every > 0 ? args.every : 0.1;
+  if (spec.system == scene::SystemKind::Beanie) {
+    if (!args.vortices_csv.empty() || !args.ejections_csv.empty())
+      throw UsageError("--vortices-csv and --ejections-csv are for vortex scenes");
+    writeBeanieTable(spec, every, args.csv);
+  } else {
+    writeVortexTables(spec, every, args.csv, args.vortices_csv, args.ejections_csv);
+  }
+  return kOk;
+}
+
+}  // namespace ambient::app

@@ -1,0 +1,69 @@
+// `ambient sweep`: the [sweep] metric at every parameter value, in parallel. Each point is an
+// independent run built from the same document, so results do not depend on --jobs.
+#include <mutex>
+
+#include "app/commands.h"
+#include "app/csv_writer.h"
+#include "app/errors.h"
+#include "app/metric.h"
+#include "app/progress.h"
+#include "scene/load_scene.h"
+#include "sim/parallel.h"
+
+namespace ambient::app {
+namespace {
+
+// the scene at one sweep value; a bad parameter key is reported at the [sweep] entry
+scene::SceneSpec pointSpec(const scene::SceneDocument& doc, const SceneArgs& args,
+                           const scene::SweepSpec& sweep, double value) {
+  std::vector<std::string> sets = args.sets;
+  sets.push_back(sweep.parameter + "=" + formatNumber(value));
+  try {
+    return doc.spec(sets);
+  } catch (const scene::SceneError& e) {
+    std::string why = e.what();
+    const std::string prefix = "--set " + sets.back() + ": ";
+    if (why.rfind(prefix, 0) == 0) why = why.substr(prefix.size());
+    throw scene::SceneError(sweep.parameter_where + ": [sweep] parameter '" + sweep.parameter +
+                            "': " + why);
+  }
+}
+
+}  // namespace
+
+int runSweep(const SweepArgs& args) {
+  const scene::SceneDocument doc(args.scene);
+  const scene::SceneSpec base = doc.spec(args.sets);
+  if (!base.sweep.present) throw UsageError(args.scene + " has no [sweep] section");
+  if (args.csv.empty()) throw UsageError("sweep needs --csv PATH");
+  const scene::SweepSpec& sweep = base.sweep;
+
+  // build (and so validate) every point before any work starts
+  std::vector<scene::SceneSpec> points;
+  for (double v : sweep.values) points.push_back(pointSpec(doc, args, sweep, v));
+
+  std::vector<std::vector<double>> results(points.size());
+  Progress progress("sweep", static_cast<long>(points.size()), args.quiet);
+  std::mutex progress_mutex;
+  sim::parallelFor(
+      static_cast<int>(points.size()), args.jobs,
+      [&](int i) { results[i] = evaluateMetric(points[i]); },
+      [&](int done, int) {
+        std::lock_guard lock(progress_mutex);
+        progress.update(done);
+      });
+  progress.finish();
+
+  std::vector<std::string> header = {sweep.parameter};
+  for (const std::string& c : metricColumns(base)) header.push_back(c);
+  CsvWriter out(args.csv, header);
+  for (size_t i = 0; i < points.size(); ++i) {
+    std::vector<double> row = {sweep.values[i]};
+    row.insert(row.end(), results[i].begin(), results[i].end());
+    out.row(row);
+  }
+  out.commit();
+  return kOk;
+}
+
+}  // namespace ambient::app

@@ -1,0 +1,67 @@
+// [figure] and its [[figure.panel]]s: plots and snapshots composed into one still.
+#include <cmath>
+
+#include "scene/sections.h"
+
+namespace ambient::scene {
+namespace {
+
+void readPanel(Section& s, const SceneSpec& spec, PanelSpec& p) {
+  const bool vortex = spec.system == SystemKind::Vortex;
+  p.kind = s.choice("kind", vortex ? "snapshot" : "timeseries",
+                    {"timeseries", "sweep", "paths", "snapshot"});
+  if (p.kind == "sweep" && !spec.sweep.present)
+    s.fail("kind", "a kind = \"sweep\" panel needs a [sweep] section in the scene");
+  p.title = s.text("title", "");
+  p.xlabel = s.text("xlabel", "");
+  p.ylabel = s.text("ylabel", "");
+  p.xlog = s.boolean("xlog", false);
+  p.ylog = s.boolean("ylog", false);
+  p.xlim = s.numbers("xlim", 2, 2);
+  p.ylim = s.numbers("ylim", 2, 2);
+  p.series = s.texts("series");
+  if (p.kind == "timeseries" && p.series.empty())
+    s.fail("series", "a timeseries panel needs series = [\"...\"] (columns of ambient simulate --csv)");
+  p.labels = s.texts("labels");
+  p.set = s.texts("set");
+  p.family = s.text("family", "");
+  p.values = s.numbers("values");
+  if (!p.family.empty() && p.values.empty())
+    s.fail("family", "'family' needs 'values' = [...] (one run per value)");
+  p.marks = s.texts("marks");
+  for (const std::string& m : p.marks)
+    if (m != "omega_nat" && m != "omega_mod")
+      s.fail("marks", "unknown mark '" + m + "' (known: omega_nat, omega_mod)");
+  p.t = s.numbers("t", 2, 2);
+  if (!p.t.empty() && !(p.t[0] < p.t[1])) s.fail("t", "'t' must be [t0, t1] with t0 < t1");
+  p.at = s.number("at", -1);
+  p.y = s.choice("y", "", {"", "xi_mean", "theta_inf", "dtheta"});
+  if (p.y.empty()) p.y = spec.sweep.metric == "asymptotic_headings" ? "theta_inf" : "xi_mean";
+  p.x = s.choice("x", "", {"", "M/m"});
+  s.finish();
+}
+
+}  // namespace
+
+void readFigure(Section& top, SceneSpec& spec) {
+  Section s = top.table("figure");
+  FigureSpec& f = spec.figure;
+  f.present = s.present();
+  if (!f.present) return;
+  f.width_in = s.number("width_in", f.width_in, Range::Positive);
+  f.height_in = s.number("height_in", f.height_in, Range::Positive);
+  f.dpi = s.number("dpi", f.dpi, Range::Positive);
+  if (f.width_in * f.dpi > 8192 || f.height_in * f.dpi > 8192)
+    s.fail("dpi", "the figure would be larger than 8192 px: lower dpi or the size");
+  f.title = s.text("title", "");
+  f.columns = s.integer("columns", 0, 0, 16);
+  for (Section& p : s.tables("panel")) {
+    PanelSpec panel;
+    readPanel(p, spec, panel);
+    f.panels.push_back(panel);
+  }
+  if (f.panels.empty()) s.fail("panel", "[figure] needs at least one [[figure.panel]]");
+  s.finish();
+}
+
+}  // namespace ambient::scene

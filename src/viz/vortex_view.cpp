@@ -1,0 +1,198 @@
+// Cylinder + point vortices: flow field, trails, vortices, body, path.
+#include "viz/vortex_view.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "viz/flow_field.h"
+#include "viz/shapes.h"
+#include "viz/style.h"
+
+namespace ambient::viz {
+
+void VortexExtents::add(const sim::VortexState& s) {
+  body.add(s.centre().real(), s.centre().imag());
+}
+
+VortexView::VortexView(const scene::SceneSpec& spec, int width, int height)
+    : spec_(spec), width_(width), height_(height), body_frame_(spec.view.frame == "body") {
+  pt_ = scaleFor(height, spec.render.scale).px_per_pt;
+}
+
+bool VortexView::layer(const char* name) const {
+  const auto& l = spec_.view.layers;
+  const std::string n(name);
+  if (l.empty()) {
+    if (n == "streamlines") return spec_.view.streamlines;
+    if (n == "colorbar") return spec_.view.arrow_speed_color;
+    return true;
+  }
+  return std::find(l.begin(), l.end(), n) != l.end();
+}
+
+void VortexView::setExtents(const VortexExtents& e) { extents_ = e; }
+
+Vec2 VortexView::toView(double x, double y, const sim::VortexState& s) const {
+  // the body frame translates with the body (it does not rotate)
+  if (body_frame_) return {float(x - s.centre().real()), float(y - s.centre().imag())};
+  return {float(x), float(y)};
+}
+
+void VortexView::record(double, const sim::VortexState& s) {
+  body_path_.push_back({float(s.centre().real()), float(s.centre().imag())});
+  for (int k = static_cast<int>(vortex_paths_.size()); k < s.size(); ++k) {
+    vortex_paths_.emplace_back();
+    vortex_positive_.push_back(s.kappa()[k] >= 0);
+  }
+  for (int k = 0; k < s.size(); ++k) vortex_paths_[k].push_back({float(s.x()[k]), float(s.y()[k])});
+}
+
+WorldRect VortexView::camera(const sim::VortexState& s, double aspect) const {
+  const double R = s.radius();
+  const scene::ViewSpec& v = spec_.view;
+  const double span = v.span > 0 ? v.span : 0;
+  if (body_frame_) return centredRect(0, 0, span > 0 ? span : 10 * R, aspect);
+  if (v.camera == "fixed") return centredRect(v.center_x, v.center_y, span > 0 ? span : 10 * R, aspect);
+  if (v.camera == "follow")
+    return centredRect(s.centre().real(), s.centre().imag(), span > 0 ? span : 10 * R, aspect);
+  // fit: the body's whole path with room for the flow around it
+  Extent e = extents_.body;
+  e.add(s.centre().real(), s.centre().imag());
+  e.add(Extent{e.xmin - 3 * R, e.xmax + 3 * R, e.ymin - 3 * R, e.ymax + 3 * R});
+  return fitRect(e, aspect, 0.0, span > 0 ? span : 8 * R);
+}
+
+void VortexView::drawFlow(Panel& p, const sim::VortexState& s) const {
+  // unit arrows of the inertial flow (relative to the body in the body frame)
+  const std::complex<double> shift = body_frame_ ? s.centre() : 0.0;
+  const std::complex<double> U = body_frame_ ? s.bodyVelocity() : 0.0;
+  const double R = s.radius();
+  ArrowGridOptions o;
+  const double aspect = double(p.viewport.w) / p.viewport.h;
+  o.nx = spec_.view.arrows_x;
+  o.ny = spec_.view.arrows_y > 0 ? spec_.view.arrows_y : std::max(1, int(std::lround(o.nx / aspect)));
+  o.speed_color = spec_.view.arrow_speed_color;
+  o.shaft_px = 1.3f * pt_;
+  o.head_px = 5.5f * pt_;
+  const auto velocity = [&](std::complex<double> z) { return s.fluidVelocity(z + shift) - U; };
+  const auto inside = [&](std::complex<double> z) { return std::abs(z + shift - s.centre()) < 1.04 * R; };
+  speed_range_ = addArrowGrid(p.items, p.world, velocity, inside, o);
+  if (layer("streamlines")) {
+    const auto psi = [&](std::complex<double> z) { return s.streamFunction(z + shift); };
+    addContours(p.items, p.world, psi, inside, 240, int(240 / aspect), 24,
+                withAlpha(palette::kInk, 0.55f), 1.1f * pt_);
+  }
+}
+
+void VortexView::drawTrails(Panel& p) const {
+  // thin, faint paths of every vortex, coloured by sign
+  for (size_t k = 0; k < vortex_paths_.size(); ++k) {
+    if (vortex_paths_[k].size() < 2) continue;
+    Polyline l;
+    l.points = vortex_paths_[k];
+    if (body_frame_) {
+      const size_t offset = body_path_.size() - l.points.size();
+      for (size_t i = 0; i < l.points.size(); ++i) {
+        l.points[i].x -= body_path_[offset + i].x;
+        l.points[i].y -= body_path_[offset + i].y;
+      }
+    }
+    l.color = withAlpha(vortex_positive_[k] ? palette::kPositive : palette::kNegative, 0.45f);
+    l.width_px = 1.2f * pt_;
+    p.items.emplace_back(std::move(l));
+  }
+}
+
+void VortexView::drawVortices(Panel& p, const sim::VortexState& s) const {
+  // disc area grows with |κ|, relative to the strongest vortex present
+  double kmax = 0;
+  for (double k : s.kappa()) kmax = std::max(kmax, std::abs(k));
+  for (int k = 0; k < s.size(); ++k) {
+    const double kap = s.kappa()[k];
+    Disc d;
+    d.center = toView(s.x()[k], s.y()[k], s);
+    d.radius = float((3.0 + 4.5 * std::sqrt(std::abs(kap) / (kmax > 0 ? kmax : 1))) * pt_);
+    d.radius_px = true;
+    d.fill = kap >= 0 ? palette::kPositive : palette::kNegative;
+    d.outline = Color{1, 1, 1, 0.9f};
+    d.outline_px = 1.0f * pt_;
+    p.items.emplace_back(d);
+  }
+}
+
+void VortexView::drawBody(Panel& p, const sim::VortexState& s) const {
+  const Vec2 c = toView(s.centre().real(), s.centre().imag(), s);
+  Disc body;
+  body.center = c;
+  body.radius = float(s.radius());
+  body.fill = Color{0.88f, 0.88f, 0.90f, 1};
+  body.outline = palette::kInk;
+  body.outline_px = 2.0f * pt_;
+  p.items.emplace_back(body);
+  // heading mark: a radius at θ_c
+  const Pose2 pose{c.x, c.y, s.heading()};
+  Polyline mark;
+  mark.points = {pose.apply(0, 0), pose.apply(0.85 * s.radius(), 0)};
+  mark.color = palette::kInk;
+  mark.width_px = 2.2f * pt_;
+  p.items.emplace_back(std::move(mark));
+}
+
+void VortexView::drawPath(Panel& p, const sim::VortexState& s) const {
+  // the body's path, green where it started, red where it is now
+  if (body_path_.size() >= 2 && !body_frame_) {
+    Polyline l;
+    l.points = body_path_;
+    l.color = palette::kInk;
+    l.width_px = 2.0f * pt_;
+    p.items.emplace_back(std::move(l));
+  }
+  if (body_path_.empty()) return;
+  Disc start, now;
+  start.center = toView(body_path_.front().x, body_path_.front().y, s);
+  now.center = toView(s.centre().real(), s.centre().imag(), s);
+  start.radius = now.radius = 4.5f * pt_;
+  start.radius_px = now.radius_px = true;
+  start.fill = palette::kStart;
+  now.fill = palette::kEnd;
+  p.items.emplace_back(start);
+  p.items.emplace_back(now);
+}
+
+void VortexView::drawPanel(Panel& p, double, const sim::VortexState& s) const {
+  if (layer("flow")) drawFlow(p, s);
+  if (layer("trails")) drawTrails(p);
+  if (layer("body")) drawBody(p, s);
+  if (layer("path")) drawPath(p, s);
+  if (layer("vortices")) drawVortices(p, s);
+}
+
+Frame VortexView::build(double t, const sim::VortexState& s) const {
+  Frame f;
+  f.width = width_;
+  f.height = height_;
+  f.background = toColor(spec_.view.background);
+  Panel p;
+  p.viewport = {0, 0, float(width_), float(height_)};
+  p.world = camera(s, double(width_) / height_);
+  drawPanel(p, t, s);
+  f.panels.push_back(std::move(p));
+  if (layer("colorbar") && layer("flow") && speed_range_.first > 0) {
+    const float h = 0.45f * height_, w = 14 * pt_;
+    addColorBar(f, {width_ - 90 * pt_, 0.5f * (height_ - h), w, h}, speed_range_.first,
+                speed_range_.second, "|u|", 15 * pt_);
+  }
+  if (spec_.view.overlay && layer("overlay")) {
+    Overlay& o = f.overlay;
+    o.visible = true;
+    o.title = spec_.title.empty() ? "ambient" : spec_.title;
+    o.font_px = 20 * pt_;
+    const sim::VortexDiagnostics d = s.diagnostics();
+    o.lines.push_back("t = " + fixed(t, 2));
+    o.lines.push_back("vortices: " + std::to_string(s.size()));
+    o.lines.push_back("U = (" + fixed(d.u, 4) + ", " + fixed(d.v, 4) + ")");
+  }
+  return f;
+}
+
+}  // namespace ambient::viz
