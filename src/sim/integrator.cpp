@@ -64,6 +64,10 @@ void DormandPrince::reset(double t0, const Eigen::VectorXd& y0) {
     return;
   }
   call(t_, y_, k1_);
+  if (!k1_.allFinite()) {
+    fail(t0, "non-finite right-hand side");
+    return;
+  }
   h_ = opt_.h_initial > 0 ? opt_.h_initial : initialStep();
 }
 
@@ -108,7 +112,7 @@ bool DormandPrince::step(double h_limit) {
       return false;
     }
     const double h = std::min(h_, h_limit);
-    if (h <= 1e-14 * std::max(1.0, std::abs(t_))) {
+    if (!(h > 1e-14 * std::max(1.0, std::abs(t_)))) {
       fail(t_, "step size underflow (the solution is stiff, singular or blowing up)");
       return false;
     }

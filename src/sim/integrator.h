@@ -17,7 +17,7 @@ struct IntegratorOptions {
   double atol = 1e-10;                                      // absolute tolerance per component
   double h_initial = 0;                                     // first step; 0 = estimate
   double h_max = std::numeric_limits<double>::infinity();   // largest step
-  long max_steps = 200'000'000;                             // accepted + rejected steps cap
+  long max_steps = 20'000'000;                              // accepted + rejected steps cap
 };
 
 struct IntegratorStatus {

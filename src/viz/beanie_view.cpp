@@ -196,7 +196,7 @@ void BeanieView::fillOverlay(Frame& f, const BeanieSample& s) const {
   Overlay& o = f.overlay;
   o.visible = true;
   o.title = spec_.title.empty() ? "ambient" : spec_.title;
-  o.font_px = 20 * pt_;
+  o.font_px = std::max(12.0f, 20 * pt_);
   o.lines.push_back("t = " + fixed(s.t, 2) + " s");
   const size_t n = std::min<size_t>(s.beanies.size(), 4);
   for (size_t i = 0; i < n; ++i) {

@@ -43,7 +43,8 @@ Color viridis(float f) {
 }
 
 Scale scaleFor(int height, double user_scale) {
-  return Scale{static_cast<float>(height / 1080.0 * user_scale)};
+  // thin lines and small text stay legible on small images (golden tests, thumbnails)
+  return Scale{static_cast<float>(std::max(height / 1080.0, 0.5) * user_scale)};
 }
 
 std::string fixed(double x, int decimals) {

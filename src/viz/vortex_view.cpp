@@ -186,7 +186,7 @@ Frame VortexView::build(double t, const sim::VortexState& s) const {
     Overlay& o = f.overlay;
     o.visible = true;
     o.title = spec_.title.empty() ? "ambient" : spec_.title;
-    o.font_px = 20 * pt_;
+    o.font_px = std::max(12.0f, 20 * pt_);
     const sim::VortexDiagnostics d = s.diagnostics();
     o.lines.push_back("t = " + fixed(t, 2));
     o.lines.push_back("vortices: " + std::to_string(s.size()));

@@ -1,0 +1,37 @@
+# Golden-image tests: the real CLI on real scene files at fixed times, compared with the PNGs
+# in tests/golden/ (see golden_check.cpp). One line per case:
+#   ambient_golden(NAME n SCENE file.toml AT t SIZE WxH [MAX_ABS a] [MAX_FRACTION f] [ARGS ...])
+# Defaults: a pixel fails if a channel differs by more than 2; a case fails if more than 0.05 %
+# of its pixels fail. Loosen per case only, with the reason beside it.
+# Update: AMBIENT_UPDATE_GOLDEN=1 ctest -L golden, then look at every changed image.
+add_executable(golden_check ${CMAKE_CURRENT_LIST_DIR}/golden_check.cpp)
+target_link_libraries(golden_check PRIVATE ambient_image)
+target_include_directories(golden_check PRIVATE ${PROJECT_SOURCE_DIR}/src)
+
+function(ambient_golden)
+  cmake_parse_arguments(G "" "NAME;SCENE;AT;SIZE;MAX_ABS;MAX_FRACTION" "ARGS" ${ARGN})
+  if(NOT G_MAX_ABS)
+    set(G_MAX_ABS 2)
+  endif()
+  if(NOT G_MAX_FRACTION)
+    set(G_MAX_FRACTION 0.0005)
+  endif()
+  string(REPLACE "x" ";" size ${G_SIZE})
+  list(GET size 0 width)
+  list(GET size 1 height)
+  set(render_args ${PROJECT_SOURCE_DIR}/scenes/${G_SCENE} --width ${width} --height ${height})
+  if(DEFINED G_AT AND NOT G_AT STREQUAL "")
+    list(APPEND render_args --at ${G_AT})
+  endif()
+  add_test(NAME golden_${G_NAME}
+           COMMAND golden_check $<TARGET_FILE:ambient> ${G_NAME} ${PROJECT_SOURCE_DIR}/tests/golden
+                   ${CMAKE_CURRENT_BINARY_DIR}/golden_out ${G_MAX_ABS} ${G_MAX_FRACTION}
+                   -- ${render_args} ${G_ARGS})
+  set_tests_properties(golden_${G_NAME} PROPERTIES LABELS golden)
+endfunction()
+
+# the default scene at the start, mid-wiggle and after it has straightened out
+ambient_golden(NAME beanie_passive_t0 SCENE beanie_passive.toml AT 0 SIZE 480x270)
+ambient_golden(NAME beanie_passive_t5 SCENE beanie_passive.toml AT 5 SIZE 480x270)
+ambient_golden(NAME beanie_passive_t12_5 SCENE beanie_passive.toml AT 12.5 SIZE 480x270)
+ambient_golden(NAME beanie_passive_t30 SCENE beanie_passive.toml AT 30 SIZE 480x270)

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages ambient needs, only those missing (idempotent).
+# Sourced by scripts/demo and scripts/test.
+ambient_packages=(
+  cmake g++ make pkg-config
+  libosmesa6-dev libglm-dev libeigen3-dev
+  libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
+  libimgui-dev libpng-dev libtomlplusplus-dev libcli11-dev libgtest-dev
+  fonts-dejavu-core ffmpeg
+)
+
+ambient_install_deps() {
+  local missing=() p
+  for p in "${ambient_packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "ambient: installing ${missing[*]}" >&2
+  local sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+# configure and build into build/ (Release), using every core
+ambient_build() {
+  local top="$1"
+  cmake -S "$top" -B "$top/build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake --build "$top/build" -j"$(nproc)"
+}
