@@ -22,6 +22,7 @@ struct RenderArgs : SceneArgs {
   std::string frames;              // "A:B": frames A..B-1 of the sequence
   std::optional<int> crf;
   std::string preset;
+  std::string data;                // figure stills: the plotted data as CSV
 };
 int runRender(const RenderArgs& args);
 

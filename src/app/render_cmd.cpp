@@ -10,6 +10,7 @@
 #include "app/animation.h"
 #include "app/commands.h"
 #include "app/errors.h"
+#include "app/figure.h"
 #include "app/progress.h"
 #include "app/signals.h"
 #include "output/bounded_queue.h"
@@ -62,6 +63,20 @@ std::pair<int, int> frameRange(const std::string& text, int frames) {
   } catch (const std::logic_error&) {
     throw UsageError("--frames expects whole numbers A:B (got '" + text + "')");
   }
+}
+
+// a [figure] scene's still: plots and snapshots at the figure's size (--width rescales the dpi)
+void renderFigure(const scene::SceneDocument& doc, scene::SceneSpec spec, const RenderArgs& args) {
+  scene::FigureSpec& fig = spec.figure;
+  if (args.width) fig.dpi = *args.width / fig.width_in;
+  else if (args.height) fig.dpi = *args.height / fig.height_in;
+  std::vector<FigureRow> rows;
+  const viz::Frame frame = buildFigure(doc, args.sets, spec, args.data.empty() ? nullptr : &rows);
+  render::Renderer renderer({frame.width, frame.height, spec.render.msaa});
+  auto sink = output::makePngSink(args.output);
+  sink->write(renderer.draw(frame), 0);
+  if (!args.data.empty()) writeFigureData(args.data, rows);
+  sink->finish();
 }
 
 void renderStill(const scene::SceneSpec& spec, const RenderArgs& args) {
@@ -160,7 +175,8 @@ int renderFrames(const scene::SceneSpec& spec, const RenderArgs& args, OutputKin
 
 int runRender(const RenderArgs& args) {
   const OutputKind kind = outputKind(args.output);
-  scene::SceneSpec spec = scene::loadScene(args.scene, overridesFor(args));
+  const scene::SceneDocument doc(args.scene);
+  scene::SceneSpec spec = doc.spec(overridesFor(args));
   // H.264 in yuv420p needs even sizes: round up and say so
   if (kind == OutputKind::Video && (spec.render.width % 2 || spec.render.height % 2)) {
     const int w = spec.render.width + spec.render.width % 2;
@@ -174,9 +190,11 @@ int runRender(const RenderArgs& args) {
   installStopHandlers();
   if (kind == OutputKind::Still) {
     if (!args.frames.empty()) throw UsageError("--frames applies to videos and PNG sequences, not a .png still");
-    renderStill(spec, args);
+    if (spec.figure.present) renderFigure(doc, spec, args);
+    else renderStill(spec, args);
     return kOk;
   }
+  if (!args.data.empty()) throw UsageError("--data writes a figure's data: render the [figure] to a .png");
   if (args.at) throw UsageError("--at applies to a .png still; for a part of a video use --frames A:B");
   return renderFrames(spec, args, kind);
 }

@@ -38,13 +38,7 @@ int runSimulate(const SimulateArgs& args) {
   if (args.csv.empty()) throw UsageError("simulate needs --csv PATH (or --metric)");
   if (args.every < 0 || !std::isfinite(args.every)) throw UsageError("--every must be > 0");
   const double every = args.every > 0 ? args.every : 0.1;
-  if (spec.system == scene::SystemKind::Beanie) {
-    if (!args.vortices_csv.empty() || !args.ejections_csv.empty())
-      throw UsageError("--vortices-csv and --ejections-csv are for vortex scenes");
-    writeBeanieTable(spec, every, args.csv);
-  } else {
-    writeVortexTables(spec, every, args.csv, args.vortices_csv, args.ejections_csv);
-  }
+  writeTables(spec, every, args.csv, args.vortices_csv, args.ejections_csv);
   return kOk;
 }
 

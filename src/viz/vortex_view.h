@@ -29,6 +29,8 @@ class VortexView {
   // one panel of the picture into `viewport` (px) of a larger figure, with a camera rect
   void drawPanel(Panel& p, double t, const sim::VortexState& s) const;
   WorldRect camera(const sim::VortexState& s, double aspect) const;
+  // line widths and marker sizes in px per point (default: from the frame height)
+  void setPointScale(float px_per_pt) { pt_ = px_per_pt; }
   // the speed range of the last arrow field drawn (for a colour bar)
   std::pair<double, double> speedRange() const { return speed_range_; }
 

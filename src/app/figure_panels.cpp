@@ -1,0 +1,193 @@
+// Figure panels: the runs behind each panel, time series and sweep plots.
+#include "app/figure_panels.h"
+
+#include <cmath>
+
+#include "app/csv_writer.h"
+#include "app/errors.h"
+#include "app/metric.h"
+#include "app/run_sampler.h"
+#include "sim/parallel.h"
+#include "viz/style.h"
+
+namespace ambient::app {
+namespace {
+
+// "platform.omega" -> "ω", "beanie.2.phi" -> "φ_2": how a key reads in a legend
+std::string prettyKey(const std::string& key) {
+  const size_t dot = key.rfind('.');
+  const std::string last = dot == std::string::npos ? key : key.substr(dot + 1);
+  static const std::vector<std::pair<std::string, std::string>> names = {
+      {"omega", "ω"}, {"theta", "θ"}, {"phi", "φ"}, {"kappa", "κ"}, {"impact_angle", "α"},
+      {"amplitude", "A"}, {"kd", "K_d"}, {"kp", "K_p"}};
+  for (const auto& [k, v] : names)
+    if (last == k) return v;
+  return last;
+}
+
+// "J_LT1" -> "J_{LT}" (one beanie) or "J_{LT,1}"; "theta2" -> "θ_2"
+std::string prettyColumn(const std::string& column, int beanies) {
+  static const std::vector<std::pair<std::string, std::string>> bases = {
+      {"J_LT", "J_{LT"}, {"J_RW", "J_{RW"}, {"theta", "θ"}, {"phi", "φ"}, {"xi", "ξ"}, {"x", "x"}, {"y", "y"}};
+  for (const auto& [b, pretty] : bases) {
+    if (column.rfind(b, 0) != 0 || column.size() == b.size()) continue;
+    const std::string idx = column.substr(b.size());
+    if (idx.find_first_not_of("0123456789") != std::string::npos) continue;
+    const bool braced = pretty.back() != '}' && pretty.find('{') != std::string::npos;
+    if (braced) return pretty + (beanies > 1 ? "," + idx : "") + "}";
+    return beanies > 1 ? pretty + "_" + idx : pretty;
+  }
+  return column;
+}
+
+}  // namespace
+
+viz::PlotAxes panelAxes(const scene::PanelSpec& p) {
+  viz::PlotAxes a;
+  a.title = p.title;
+  a.xlabel = p.xlabel;
+  a.ylabel = p.ylabel;
+  a.xlog = p.xlog;
+  a.ylog = p.ylog;
+  if (p.xlim.size() == 2) a.xlim = std::make_pair(p.xlim[0], p.xlim[1]);
+  if (p.ylim.size() == 2) a.ylim = std::make_pair(p.ylim[0], p.ylim[1]);
+  return a;
+}
+
+std::vector<PanelRun> panelRuns(const PanelContext& ctx) {
+  // the command line, then the panel's own overrides, then the family value
+  std::vector<std::string> base = ctx.sets;
+  base.insert(base.end(), ctx.panel.set.begin(), ctx.panel.set.end());
+  auto spec = [&](const std::vector<std::string>& sets) {
+    try {
+      return ctx.doc.spec(sets);
+    } catch (const scene::SceneError& e) {
+      throw scene::SceneError(ctx.spec.path + ": [[figure.panel]] " + std::to_string(ctx.number) + ": " + e.what());
+    }
+  };
+  std::vector<PanelRun> runs;
+  if (ctx.panel.family.empty()) {
+    runs.push_back({spec(base), ctx.panel.labels.empty() ? "" : ctx.panel.labels[0]});
+    return runs;
+  }
+  for (size_t i = 0; i < ctx.panel.values.size(); ++i) {
+    std::vector<std::string> sets = base;
+    sets.push_back(ctx.panel.family + "=" + formatNumber(ctx.panel.values[i]));
+    const std::string label = i < ctx.panel.labels.size()
+                                  ? ctx.panel.labels[i]
+                                  : prettyKey(ctx.panel.family) + " = " + formatNumber(ctx.panel.values[i]);
+    runs.push_back({spec(sets), label});
+  }
+  return runs;
+}
+
+PanelPlot buildPanel(const PanelContext& ctx) {
+  const std::string& kind = ctx.panel.kind;
+  if (kind == "sweep") return sweepPanel(ctx);
+  if (kind == "paths") return pathsPanel(ctx);
+  if (kind == "snapshot") return snapshotPanel(ctx);
+  return timeseriesPanel(ctx);
+}
+
+PanelPlot timeseriesPanel(const PanelContext& ctx) {
+  const std::vector<PanelRun> runs = panelRuns(ctx);
+  const scene::PanelSpec& p = ctx.panel;
+  // every run sampled on its own thread at 1500 intervals of the window
+  std::vector<std::vector<std::vector<double>>> columns(runs.size());
+  std::vector<double> times;
+  sim::parallelFor(static_cast<int>(runs.size()), 0, [&](int r) {
+    const scene::SceneSpec& s = runs[r].spec;
+    const double t0 = p.t.empty() ? 0 : p.t[0], t1 = p.t.empty() ? s.simulate.t_end : p.t[1];
+    auto sampler = makeSampler(s);
+    std::vector<int> idx;
+    for (const std::string& c : p.series) idx.push_back(sampler->column(c));
+    columns[r].assign(p.series.size() + 1, {});
+    std::vector<double> row;
+    for (double t : sampleTimes(t0, t1, 1500)) {
+      sampler->sample(t, row);
+      columns[r][0].push_back(t);
+      for (size_t j = 0; j < idx.size(); ++j) columns[r][j + 1].push_back(row[idx[j]]);
+    }
+  });
+
+  PanelPlot out;
+  out.plot.axes = panelAxes(p);
+  if (out.plot.axes.xlabel.empty()) out.plot.axes.xlabel = "t";
+  const int beanies = static_cast<int>(ctx.spec.beanie.beanies.size());
+  int colour = 0;
+  for (size_t r = 0; r < runs.size(); ++r) {
+    for (size_t j = 0; j < p.series.size(); ++j) {
+      viz::PlotSeries s;
+      s.x = columns[r][0];
+      s.y = columns[r][j + 1];
+      const std::string series = runs.size() == 1 && j < p.labels.size() ? p.labels[j] : prettyColumn(p.series[j], beanies);
+      s.label = runs.size() == 1 ? series : p.series.size() == 1 ? runs[r].label : runs[r].label + ", " + series;
+      s.color = viz::agentColor(ctx.spec.view, colour++);
+      s.width_pt = 1.4f;
+      out.add(s, runs.size() == 1 ? p.series[j] : runs[r].label + ": " + p.series[j]);
+    }
+  }
+  if (out.plot.series.size() == 1 && out.plot.axes.ylabel.empty()) {
+    out.plot.axes.ylabel = out.plot.series[0].label;
+    out.plot.axes.legend = false;
+  }
+  return out;
+}
+
+PanelPlot sweepPanel(const PanelContext& ctx) {
+  const scene::SweepSpec& sweep = ctx.spec.sweep;
+  const scene::PanelSpec& p = ctx.panel;
+  // the panel's base point, then one point per sweep value
+  const PanelRun base = panelRuns(ctx).front();
+  std::vector<std::string> sets = ctx.sets;
+  sets.insert(sets.end(), p.set.begin(), p.set.end());
+  std::vector<scene::SceneSpec> points;
+  for (double v : sweep.values) {
+    std::vector<std::string> s = sets;
+    s.push_back(sweep.parameter + "=" + formatNumber(v));
+    points.push_back(ctx.doc.spec(s));
+  }
+  std::vector<std::vector<double>> results(points.size());
+  sim::parallelFor(static_cast<int>(points.size()), 0, [&](int i) { results[i] = evaluateMetric(points[i]); });
+
+  PanelPlot out;
+  out.plot.axes = panelAxes(p);
+  const double m1 = base.spec.beanie.beanies.at(0).m;
+  std::vector<double> x;
+  for (double v : sweep.values) x.push_back(p.x == "M/m" ? v / m1 : v);
+  if (out.plot.axes.xlabel.empty()) out.plot.axes.xlabel = p.x == "M/m" ? "M/m" : prettyKey(sweep.parameter);
+
+  // which metric columns become series
+  const int n = static_cast<int>(base.spec.beanie.beanies.size());
+  std::vector<std::pair<int, std::string>> cols;
+  if (p.y == "xi_mean") cols.push_back({0, base.label.empty() ? "ξ_{mean}" : base.label});
+  else if (p.y == "dtheta") cols.push_back({n, "θ_2 − θ_1"});
+  else
+    for (int i = 0; i < n; ++i) cols.push_back({i, "θ_{" + std::to_string(i + 1) + ",∞}"});
+  for (size_t c = 0; c < cols.size(); ++c) {
+    viz::PlotSeries s;
+    s.x = x;
+    for (const auto& r : results) s.y.push_back(r[cols[c].first]);
+    s.label = cols[c].second;
+    s.color = viz::agentColor(ctx.spec.view, static_cast<int>(c));
+    s.markers = true;
+    s.marker_pt = 2.2f;
+    s.width_pt = 1.2f;
+    out.add(s, s.label);
+  }
+  if (cols.size() == 1) out.plot.axes.legend = false;
+  if (out.plot.axes.ylabel.empty() && cols.size() == 1) out.plot.axes.ylabel = cols[0].second;
+
+  // ω_nat = sqrt(k/B) and ω_mod = sqrt(k(B+C)/(BC)) of beanie 1, and the band between them
+  const sim::BeanieParams& b = base.spec.beanie.beanies.at(0);
+  const double w_nat = std::sqrt(b.k / b.B), w_mod = std::sqrt(b.k * (b.B + b.C) / (b.B * b.C));
+  bool nat = false, mod = false;
+  for (const std::string& m : p.marks) {
+    if (m == "omega_nat") nat = true, out.plot.marks.push_back({w_nat, "ω_{nat}", viz::palette::kMuted, true});
+    if (m == "omega_mod") mod = true, out.plot.marks.push_back({w_mod, "ω_{mod}", viz::palette::kMuted, true});
+  }
+  if (nat && mod) out.plot.bands.push_back({w_nat, w_mod, viz::Color{0.17f, 0.63f, 0.17f, 0.10f}, ""});
+  return out;
+}
+
+}  // namespace ambient::app

@@ -1,0 +1,49 @@
+#pragma once
+// The kinds of figure panel (internal to app/): each runs the simulations it needs and returns
+// a viz::Plot, the data name of each series (for --data), and optionally a drawing to put
+// under the axes (a flow field).
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "scene/load_scene.h"
+#include "viz/plot.h"
+
+namespace ambient::app {
+
+struct PanelContext {
+  const scene::SceneDocument& doc;
+  const std::vector<std::string>& sets;   // the command line's --set options
+  const scene::SceneSpec& spec;           // the figure scene itself
+  const scene::PanelSpec& panel;
+  int number;                             // 1-based, for messages
+  float px_per_pt;
+};
+
+struct PanelPlot {
+  viz::Plot plot;
+  std::vector<std::string> names;         // per series: its name in the data CSV ("" = not saved)
+  std::function<void(viz::Frame&, const viz::PlotArea&)> underlay;
+  void add(viz::PlotSeries s, std::string name) {
+    plot.series.push_back(std::move(s));
+    names.push_back(std::move(name));
+  }
+};
+
+PanelPlot buildPanel(const PanelContext& ctx);
+PanelPlot timeseriesPanel(const PanelContext& ctx);
+PanelPlot sweepPanel(const PanelContext& ctx);
+PanelPlot pathsPanel(const PanelContext& ctx);
+PanelPlot snapshotPanel(const PanelContext& ctx);
+
+// the specs of a panel's runs: one, or one per family value, with their legend labels
+struct PanelRun {
+  scene::SceneSpec spec;
+  std::string label;
+};
+std::vector<PanelRun> panelRuns(const PanelContext& ctx);
+
+// axes common to every kind: titles, labels, log scales, limits
+viz::PlotAxes panelAxes(const scene::PanelSpec& panel);
+
+}  // namespace ambient::app

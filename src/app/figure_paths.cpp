@@ -1,0 +1,188 @@
+// Figure panels in the plane: paths of beanies or of the cylinder and its vortices (start
+// green, end red), and flow-field snapshots under equal-aspect axes.
+#include <cmath>
+#include <memory>
+
+#include "app/errors.h"
+#include "app/figure_panels.h"
+#include "app/run_sampler.h"
+#include "sim/parallel.h"
+#include "sim/vortex_system.h"
+#include "viz/style.h"
+#include "viz/vortex_view.h"
+
+namespace ambient::app {
+namespace {
+
+constexpr long kSamples = 2000;  // intervals per path
+
+viz::PlotSeries marker(double x, double y, viz::Color c, float radius_pt) {
+  viz::PlotSeries m;
+  m.x = {x};
+  m.y = {y};
+  m.color = c;
+  m.line = false;
+  m.markers = true;
+  m.marker_pt = radius_pt;
+  return m;
+}
+
+// start (green) and end (red) markers of one path; the first pair gets legend entries
+void addEnds(PanelPlot& out, const viz::PlotSeries& path, bool& labelled) {
+  if (path.x.empty()) return;
+  viz::PlotSeries s = marker(path.x.front(), path.y.front(), viz::palette::kStart, 3.2f);
+  viz::PlotSeries e = marker(path.x.back(), path.y.back(), viz::palette::kEnd, 3.2f);
+  if (!labelled) {
+    s.label = "start";
+    e.label = "end";
+    labelled = true;
+  }
+  out.add(s, "");
+  out.add(e, "");
+}
+
+// beanie centres, world frame (or relative to the platform when [view] frame = "platform")
+std::vector<viz::PlotSeries> beaniePaths(const scene::SceneSpec& spec) {
+  auto sampler = makeSampler(spec);
+  const int n = static_cast<int>(spec.beanie.beanies.size());
+  const bool relative = spec.view.frame == "platform";
+  const int xp = sampler->column("xp"), yp = sampler->column("yp");
+  std::vector<viz::PlotSeries> paths(n);
+  std::vector<double> row;
+  for (double t : sampleTimes(0, spec.simulate.t_end, kSamples)) {
+    sampler->sample(t, row);
+    for (int i = 0; i < n; ++i) {
+      const int xi = sampler->column("x" + std::to_string(i + 1));
+      paths[i].x.push_back(row[xi] + (relative ? 0 : row[xp]));
+      paths[i].y.push_back(row[xi + 1] + (relative ? 0 : row[yp]));
+    }
+  }
+  return paths;
+}
+
+// the cylinder's centre and every vortex (born at its ejection), world frame
+struct VortexPaths {
+  viz::PlotSeries body;
+  std::vector<viz::PlotSeries> vortices;
+  std::vector<double> kappa;
+};
+VortexPaths vortexPaths(const scene::SceneSpec& spec) {
+  sim::VortexRun run(spec.vortex, spec.simulate.integrator());
+  VortexPaths out;
+  for (double t : sampleTimes(0, spec.simulate.t_end, kSamples)) {
+    if (!run.advanceTo(t))
+      throw SimulationError("simulation of " + spec.path + " failed: " + run.status().message);
+    const sim::VortexState& s = run.state();
+    out.body.x.push_back(s.centre().real());
+    out.body.y.push_back(s.centre().imag());
+    for (int k = static_cast<int>(out.vortices.size()); k < s.size(); ++k) {
+      out.vortices.emplace_back();
+      out.kappa.push_back(s.kappa()[k]);
+    }
+    for (int k = 0; k < s.size(); ++k) {
+      out.vortices[k].x.push_back(s.x()[k]);
+      out.vortices[k].y.push_back(s.y()[k]);
+    }
+  }
+  return out;
+}
+
+void addVortexPaths(PanelPlot& out, VortexPaths paths, const std::string& prefix, bool& ends) {
+  // vortices thin, by sign; the cylinder's centre on top
+  bool pos = false, neg = false;
+  for (size_t k = 0; k < paths.vortices.size(); ++k) {
+    viz::PlotSeries& v = paths.vortices[k];
+    const bool positive = paths.kappa[k] >= 0;
+    v.color = positive ? viz::palette::kPositive : viz::palette::kNegative;
+    v.width_pt = 0.9f;
+    if (positive && !pos) v.label = "κ > 0", pos = true;
+    if (!positive && !neg) v.label = "κ < 0", neg = true;
+    const std::string name = prefix + "vortex " + std::to_string(k + 1);
+    out.add(v, name);
+    addEnds(out, v, ends);
+  }
+  paths.body.color = viz::palette::kInk;
+  paths.body.width_pt = 1.8f;
+  paths.body.label = prefix.empty() ? "cylinder" : prefix + "cylinder";
+  out.add(paths.body, prefix + "cylinder");
+  addEnds(out, paths.body, ends);
+}
+
+}  // namespace
+
+PanelPlot pathsPanel(const PanelContext& ctx) {
+  const std::vector<PanelRun> runs = panelRuns(ctx);
+  PanelPlot out;
+  out.plot.axes = panelAxes(ctx.panel);
+  out.plot.axes.equal_aspect = true;
+  if (out.plot.axes.xlabel.empty()) out.plot.axes.xlabel = "x";
+  if (out.plot.axes.ylabel.empty()) out.plot.axes.ylabel = "y";
+  bool ends = false;
+
+  // one run per family value, in parallel
+  if (ctx.spec.system == scene::SystemKind::Vortex) {
+    std::vector<VortexPaths> paths(runs.size());
+    sim::parallelFor(static_cast<int>(runs.size()), 0, [&](int r) { paths[r] = vortexPaths(runs[r].spec); });
+    for (size_t r = 0; r < runs.size(); ++r)
+      addVortexPaths(out, paths[r], runs[r].label.empty() ? "" : runs[r].label + ": ", ends);
+    return out;
+  }
+  std::vector<std::vector<viz::PlotSeries>> paths(runs.size());
+  sim::parallelFor(static_cast<int>(runs.size()), 0, [&](int r) { paths[r] = beaniePaths(runs[r].spec); });
+  int colour = 0;
+  for (size_t r = 0; r < runs.size(); ++r) {
+    const int n = static_cast<int>(paths[r].size());
+    for (int i = 0; i < n; ++i) {
+      viz::PlotSeries& s = paths[r][i];
+      const std::string who = n > 1 ? "beanie " + std::to_string(i + 1) : "beanie";
+      s.label = runs[r].label.empty() ? (n > 1 ? who : "") : runs[r].label + (n > 1 ? ", " + who : "");
+      s.color = viz::agentColor(ctx.spec.view, colour++);
+      s.width_pt = 1.5f;
+      out.add(s, s.label.empty() ? who : s.label);
+      addEnds(out, s, ends);
+    }
+  }
+  return out;
+}
+
+PanelPlot snapshotPanel(const PanelContext& ctx) {
+  if (ctx.spec.system != scene::SystemKind::Vortex)
+    throw scene::SceneError(ctx.spec.path + ": [[figure.panel]] " + std::to_string(ctx.number) +
+                            ": kind = \"snapshot\" draws vortex scenes only");
+  // the run up to the snapshot time, recording trails on the way
+  auto spec = std::make_shared<scene::SceneSpec>(panelRuns(ctx).front().spec);
+  const double at = ctx.panel.at >= 0 ? ctx.panel.at : spec->simulate.t_end;
+  spec->view.overlay = false;
+  auto view = std::make_shared<viz::VortexView>(*spec, 1, 1);
+  view->setPointScale(0.7f * ctx.px_per_pt);
+  auto run = std::make_shared<sim::VortexRun>(spec->vortex, spec->simulate.integrator());
+  viz::VortexExtents extents;
+  for (double t : sampleTimes(0, at, 600)) {
+    if (!run->advanceTo(t))
+      throw SimulationError("simulation of " + spec->path + " failed: " + run->status().message);
+    view->record(t, run->state());
+    extents.add(run->state());
+  }
+  view->setExtents(extents);
+
+  // equal-aspect axes around the camera's view; the picture goes under them
+  PanelPlot out;
+  out.plot.axes = panelAxes(ctx.panel);
+  out.plot.axes.equal_aspect = true;
+  out.plot.axes.grid = false;
+  const viz::WorldRect cam = view->camera(run->state(), 1.0);
+  if (!out.plot.axes.xlim) out.plot.axes.xlim = std::make_pair(cam.xmin, cam.xmax);
+  if (!out.plot.axes.ylim) out.plot.axes.ylim = std::make_pair(cam.ymin, cam.ymax);
+  if (out.plot.axes.title.empty()) out.plot.axes.title = "t = " + viz::fixed(at, 2);
+  out.underlay = [spec, view, run, at](viz::Frame& frame, const viz::PlotArea& area) {
+    viz::Panel p;
+    p.viewport = area.area;
+    p.world = area.world;
+    view->drawPanel(p, at, run->state());
+    auto& items = frame.panels[area.panel].items;
+    items.insert(items.begin(), p.items.begin(), p.items.end());
+  };
+  return out;
+}
+
+}  // namespace ambient::app

@@ -1,0 +1,98 @@
+// Run samplers for the beanie and vortex systems.
+#include "app/run_sampler.h"
+
+#include <cmath>
+
+#include "app/errors.h"
+#include "sim/beanie_system.h"
+
+namespace ambient::app {
+namespace {
+
+class BeanieSampler : public RunSampler {
+ public:
+  explicit BeanieSampler(const scene::SceneSpec& spec)
+      : path_(spec.path), run_(spec.beanie, spec.simulate.integrator()), n_(int(spec.beanie.beanies.size())) {
+    columns_ = {"t", "xp", "yp"};
+    for (int i = 1; i <= n_; ++i)
+      for (const char* c : {"x", "y", "theta", "phi", "xi", "J_LT", "J_RW"})
+        columns_.push_back(c + std::to_string(i));
+    for (const char* c : {"J_X", "J_Y", "energy", "constraint_residual"}) columns_.push_back(c);
+  }
+  const std::vector<std::string>& columns() const override { return columns_; }
+
+  void sample(double t, std::vector<double>& row) override {
+    // exact sample times by dense output, never "the nearest step"
+    if (!run_.advanceTo(t))
+      throw SimulationError("simulation of " + path_ + " failed: " + run_.status().message);
+    const sim::BeanieSystem& sys = run_.system();
+    const Eigen::VectorXd& y = run_.state();
+    const sim::BeanieDiagnostics d = sys.diagnostics(t, y);
+    const Eigen::Vector2d p = sys.platformPosition(y);
+    row = {t, p.x(), p.y()};
+    for (int i = 0; i < n_; ++i) {
+      const sim::BeaniePose b = sys.beanie(y, i);
+      const double xi = b.xd * std::cos(b.theta) + b.yd * std::sin(b.theta);  // forward speed
+      for (double v : {b.x, b.y, b.theta, b.phi, xi, d.J_LT[i], d.J_RW[i]}) row.push_back(v);
+    }
+    for (double v : {d.J_X, d.J_Y, d.energy, d.constraint_residual}) row.push_back(v);
+  }
+
+ private:
+  std::string path_;
+  sim::BeanieRun run_;
+  int n_;
+  std::vector<std::string> columns_;
+};
+
+class VortexSampler : public RunSampler {
+ public:
+  explicit VortexSampler(const scene::SceneSpec& spec)
+      : path_(spec.path), run_(spec.vortex, spec.simulate.integrator()) {}
+  const std::vector<std::string>& columns() const override { return columns_; }
+
+  void sample(double t, std::vector<double>& row) override {
+    if (!run_.advanceTo(t))
+      throw SimulationError("simulation of " + path_ + " failed: " + run_.status().message);
+    const sim::VortexState& s = run_.state();
+    const sim::VortexDiagnostics d = s.diagnostics();
+    row = {t, s.centre().real(), s.centre().imag(), d.u, d.v, double(d.n_vortices), d.energy,
+           d.Lx, d.Ly, d.min_gap};
+  }
+  const sim::VortexRun& run() const { return run_; }
+
+ private:
+  std::string path_;
+  sim::VortexRun run_;
+  std::vector<std::string> columns_ = {"t", "xc", "yc", "u", "v", "n_vortices",
+                                       "energy", "Lx", "Ly", "min_gap"};
+};
+
+}  // namespace
+
+int RunSampler::column(const std::string& name) const {
+  const auto& c = columns();
+  for (size_t i = 0; i < c.size(); ++i)
+    if (c[i] == name) return static_cast<int>(i);
+  std::string known;
+  for (const auto& k : c) known += " " + k;
+  throw UsageError("no column '" + name + "' in this run; columns:" + known);
+}
+
+std::unique_ptr<RunSampler> makeSampler(const scene::SceneSpec& spec) {
+  if (spec.system == scene::SystemKind::Vortex) return std::make_unique<VortexSampler>(spec);
+  return std::make_unique<BeanieSampler>(spec);
+}
+
+const sim::VortexRun* vortexRunOf(const RunSampler& sampler) {
+  const auto* v = dynamic_cast<const VortexSampler*>(&sampler);
+  return v ? &v->run() : nullptr;
+}
+
+std::vector<double> sampleTimes(double t0, double t1, long n) {
+  std::vector<double> t;
+  for (long k = 0; k <= n; ++k) t.push_back(k == n ? t1 : t0 + (t1 - t0) * double(k) / double(n));
+  return t;
+}
+
+}  // namespace ambient::app
