@@ -22,3 +22,4 @@ ambient_test_folder(render render ambient_render ambient_viz ambient_image)
 ambient_test_folder(video video ambient_output ambient_image PkgConfig::LIBAV)
 
 include(golden/golden.cmake)
+include(cli/cli.cmake)

@@ -69,6 +69,9 @@ std::string applyOverride(toml::table& root, const std::string& option) {
       dotted += (dotted.empty() ? "" : ".") + p + "." + parts[i];
       continue;
     }
+    if (!n && isIndex(parts[i + 1]) && i + 2 < parts.size())
+      throw SceneError(where + ": there is no [[" + p + "]] " + parts[i + 1] +
+                       " (the scene has none)");
     if (!n) n = t->insert_or_assign(p, toml::table{}).first->second.as_table();
     if (!n->as_table()) throw SceneError(where + ": '" + p + "' is not a section");
     t = n->as_table();

@@ -1,4 +1,4 @@
-// "did you mean" suggestions for near-miss keys (edit distance, case-insensitive).
+// "did you mean" suggestions for near-miss keys (edit distance or a long form, case-insensitive).
 #include <algorithm>
 #include <cctype>
 #include <vector>
@@ -33,16 +33,28 @@ int editDistance(const std::string& a, const std::string& b) {
 }  // namespace
 
 std::string suggestKey(const std::string& key, const std::vector<std::string>& candidates) {
-  // accept at most one edit per three characters (and always one), prefer the closest
+  // the closest candidate within one edit per three characters of the longer name (at least
+  // one, but never all of it), so "beany" finds "beanie"; ties go to the earlier candidate
   const std::string k = lower(key);
   std::string best;
-  int best_distance = 1 + std::max<int>(1, static_cast<int>(key.size()) / 3);
+  int best_distance = 1 << 30;
   for (const std::string& c : candidates) {
-    const int dist = lower(c) == k ? 0 : editDistance(k, lower(c));
-    if (dist < best_distance) {
+    const std::string lc = lower(c);
+    const int longer = static_cast<int>(std::max(k.size(), lc.size()));
+    const int dist = lc == k ? 0 : editDistance(k, lc);
+    if (dist <= std::max(1, longer / 3) && dist < longer && dist < best_distance) {
       best_distance = dist;
       best = c;
     }
+  }
+  if (!best.empty()) return best;
+
+  // else a short key that extends a candidate is probably its long form ("mas", "mass" -> "m")
+  for (const std::string& c : candidates) {
+    const std::string lc = lower(c);
+    if (!lc.empty() && k.size() > lc.size() && k.size() <= lc.size() + 3 &&
+        k.compare(0, lc.size(), lc) == 0 && lc.size() > best.size())
+      best = c;
   }
   return best;
 }

@@ -60,6 +60,11 @@ std::string Section::where(const std::string& key) const {
     for (auto&& [k, v] : *table_) {
       if (k.str() == key && k.source().begin.line) return position(src_->path, k.source());
     }
+    // a section that only --set created ("--set platfrom.M=2") is located at that option
+    if (table_->get(key)) {
+      for (auto&& [k, origin] : src_->overridden)
+        if (k.compare(0, dotted.size() + 1, dotted + ".") == 0) return origin;
+    }
     if (table_->source().begin.line) return position(src_->path, table_->source());
   }
   return src_->path;

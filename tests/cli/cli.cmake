@@ -1,0 +1,25 @@
+# CLI tests: the real `ambient` binary as a user meets it, one bash script per area (see
+# lib.sh). Each runs in its own directory under cli_out/ and is labelled `cli`; a script exits
+# 77 (skipped) when a tool it needs (ffprobe, ffmpeg) is missing.
+set(ambient_cli_dir ${CMAKE_CURRENT_LIST_DIR})
+
+# ambient_cli(NAME script.sh [args...]): bash script.sh AMBIENT SOURCE_DIR WORK_DIR args...
+function(ambient_cli name script)
+  add_test(NAME cli_${name}
+           COMMAND bash ${ambient_cli_dir}/${script} $<TARGET_FILE:ambient> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/cli_out/${name} ${ARGN})
+  set_tests_properties(cli_${name} PROPERTIES LABELS cli TIMEOUT 300 SKIP_RETURN_CODE 77)
+endfunction()
+
+ambient_cli(bad_input bad_input.sh)
+ambient_cli(help_version help_version.sh)
+ambient_cli(simulate_csv simulate_csv.sh)
+ambient_cli(render_outputs render_outputs.sh)
+ambient_cli(compare_images compare_images.sh)
+# a signal during a long render: SIGNAL, how many in a row, output kind
+ambient_cli(sigint_mp4 interrupt.sh INT 1 mp4)
+ambient_cli(sigterm_mp4 interrupt.sh TERM 1 mp4)
+ambient_cli(sigint_twice_mp4 interrupt.sh INT 2 mp4)
+ambient_cli(sigterm_twice_mp4 interrupt.sh TERM 2 mp4)
+ambient_cli(sigint_png_sequence interrupt.sh INT 1 png)
+ambient_cli(sigint_twice_png_sequence interrupt.sh INT 2 png)
