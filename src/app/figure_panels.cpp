@@ -127,8 +127,9 @@ PanelPlot timeseriesPanel(const PanelContext& ctx) {
       out.add(s, runs.size() == 1 ? p.series[j] : runs[r].label + ": " + p.series[j]);
     }
   }
-  if (out.plot.series.size() == 1 && out.plot.axes.ylabel.empty()) {
-    out.plot.axes.ylabel = out.plot.series[0].label;
+  // a single curve needs no legend: its name goes on the y axis unless one is given
+  if (out.plot.series.size() == 1) {
+    if (out.plot.axes.ylabel.empty()) out.plot.axes.ylabel = out.plot.series[0].label;
     out.plot.axes.legend = false;
   }
   return out;
