@@ -5,13 +5,14 @@
 
 namespace ambient::app {
 
+// a render stopped by a signal exits with 128 + the signal (130 for SIGINT, 143 for SIGTERM);
+// a valid shorter output may remain
 enum ExitCode : int {
   kOk = 0,
   kMismatch = 1,        // compare: images differ beyond the tolerance
   kBadInput = 2,        // bad scene file, option or input image
   kSimulationFailed = 3,
   kOutputFailed = 4,    // rendering or encoding failed
-  kInterrupted = 130,   // stopped by SIGINT/SIGTERM (a valid shorter output may remain)
 };
 
 // A bad command-line option (exit 2).

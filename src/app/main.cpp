@@ -37,7 +37,8 @@ CLI::App* addRender(CLI::App& app, RenderArgs& a) {
   c->add_option("--height", a.height, "Height in px");
   c->add_option("--fps", a.fps, "Frames per second of video");
   c->add_option("--frames", a.frames, "Render frames A..B-1 only, e.g. --frames 0:60 (A: or :B too)");
-  c->add_option("--crf", a.crf, "x264 constant rate factor 0..51 (default 20; lower is better)");
+  c->add_option("--crf", a.crf, "x264 constant rate factor 0..51 (default 20; lower is better)")
+      ->check(CLI::Range(0, 51));
   c->add_option("--preset", a.preset, "x264 preset, ultrafast..veryslow (default veryfast; medium for finals)");
   c->add_option("--data", a.data, "Scenes with a [figure]: write the plotted data (panel, series, x, y) as CSV");
   return c;

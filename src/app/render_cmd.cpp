@@ -3,6 +3,7 @@
 // Threads: the simulation thread advances the model and builds plain-data frames into a small
 // blocking queue; this thread owns the GL context and draws them; the MP4 sink encodes on its
 // own thread behind another bounded queue. Memory stays flat whatever the length.
+#include <algorithm>
 #include <cstdlib>
 #include <exception>
 #include <thread>
@@ -36,8 +37,17 @@ OutputKind outputKind(const std::string& path) {
                    "': use a .mp4 video, a .png still, or a directory ending in '/'");
 }
 
+const std::vector<std::string> kPresets = {"ultrafast", "superfast", "veryfast", "faster", "fast",
+                                           "medium", "slow", "slower", "veryslow"};
+
 // command-line render options become scene overrides, so the scene validates them too
 std::vector<std::string> overridesFor(const RenderArgs& a) {
+  if (!a.preset.empty() && std::find(kPresets.begin(), kPresets.end(), a.preset) == kPresets.end()) {
+    const std::string hint = scene::suggestKey(a.preset, kPresets);
+    throw UsageError("--preset " + a.preset + ": not an x264 preset" +
+                     (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
+                     "; presets: ultrafast superfast veryfast faster fast medium slow slower veryslow");
+  }
   std::vector<std::string> sets = a.sets;
   if (a.width) sets.push_back("render.width=" + std::to_string(*a.width));
   if (a.height) sets.push_back("render.height=" + std::to_string(*a.height));
@@ -160,13 +170,13 @@ int renderFrames(const scene::SceneSpec& spec, const RenderArgs& args, OutputKin
   }
   if (written == 0) {
     sink->abort();
-    return stopRequested() ? kInterrupted : kOk;
+    return stopRequested() ? 128 + stopSignal() : kOk;
   }
   sink->finish();
   if (stopRequested()) {
     note(false, "interrupted: " + args.output + " holds the first " + std::to_string(written) +
                     " of " + std::to_string(last - first) + " frames");
-    return kInterrupted;
+    return 128 + stopSignal();
   }
   return kOk;
 }
@@ -190,7 +200,8 @@ int runRender(const RenderArgs& args) {
   installStopHandlers();
   if (kind == OutputKind::Still) {
     if (!args.frames.empty()) throw UsageError("--frames applies to videos and PNG sequences, not a .png still");
-    if (spec.figure.present) renderFigure(doc, spec, args);
+    // a [figure] scene renders its figure; --at T asks for the picture of the system instead
+    if (spec.figure.present && !args.at) renderFigure(doc, spec, args);
     else renderStill(spec, args);
     return kOk;
   }

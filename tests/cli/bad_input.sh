@@ -44,7 +44,7 @@ absent set set.csv
 
 # render options are validated like the scene keys they set
 run crf 2 "$AMBIENT" render "$SCENE" -o crf.mp4 --crf 60
-contains crf crf.err "'crf' in [render] must be between 0 and 51"
+contains crf crf.err "--crf: Value 60 not in range 0 to 51"
 run preset 2 "$AMBIENT" render "$SCENE" -o preset.mp4 --preset veryfst
 contains preset preset.err "did you mean 'veryfast'?"
 absent options crf.mp4
