@@ -16,6 +16,7 @@
 #include "app/commands.h"
 #include "app/errors.h"
 #include "output/mp4_sink.h"
+#include "render/render_bench.h"
 #include "render/renderer.h"
 #include "scene/load_scene.h"
 #include "sim/beanie_bench.h"
@@ -107,6 +108,12 @@ void benchRender(const BenchArgs& a) {
   const double e2e_fps = a.frames / (msSince(t0) / 1000);
   std::filesystem::remove(r.output);
   const double x264_fps = output::benchmarkX264(a.width, a.height, a.frames, 30, a.crf, a.preset);
+  // anti-aliasing: analytic (the default) against 4x MSAA on the renderer's synthetic frame
+  std::printf("  anti-aliasing on a synthetic %dx%d frame (3000 segments, 2000 arrows):\n", a.width, a.height);
+  std::printf("    analytic: ");
+  render::benchmarkScene(a.width, a.height, 30, 0);
+  std::printf("    4x MSAA:  ");
+  render::benchmarkScene(a.width, a.height, 30, 4);
   std::printf("  end to end %7.1f fps\n  x264 alone %7.1f fps  (end to end = %.0f %% of x264 alone)\n",
               e2e_fps, x264_fps, 100 * e2e_fps / x264_fps);
 }

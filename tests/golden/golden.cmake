@@ -35,3 +35,8 @@ ambient_golden(NAME beanie_passive_t0 SCENE beanie_passive.toml AT 0 SIZE 480x27
 ambient_golden(NAME beanie_passive_t5 SCENE beanie_passive.toml AT 5 SIZE 480x270)
 ambient_golden(NAME beanie_passive_t12_5 SCENE beanie_passive.toml AT 12.5 SIZE 480x270)
 ambient_golden(NAME beanie_passive_t30 SCENE beanie_passive.toml AT 30 SIZE 480x270)
+
+# figures: a time series, the frequency-response sweep with its band, paths beside headings
+ambient_golden(NAME fig3_3_passive_momenta SCENE fig3_3_passive_momenta.toml SIZE 640x400)
+ambient_golden(NAME fig3_5_frequency_response SCENE fig3_5_frequency_response.toml SIZE 640x400)
+ambient_golden(NAME fig4_2_entrainment SCENE fig4_2_entrainment.toml SIZE 900x380)
