@@ -23,6 +23,7 @@ struct RenderArgs : SceneArgs {
   std::optional<int> crf;
   std::string preset;
   std::string data;                // figure stills: the plotted data as CSV
+  bool sweep = false;              // the [sweep] animation: each value's run beside the curve
 };
 int runRender(const RenderArgs& args);
 

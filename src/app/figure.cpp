@@ -1,6 +1,7 @@
 // Figure composition: one plot per [[figure.panel]], laid out on a grid.
 #include "app/figure.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "app/csv_writer.h"
@@ -25,7 +26,8 @@ viz::Frame buildFigure(const scene::SceneDocument& doc, const std::vector<std::s
 
   // each panel: gather its data, then draw it into its rectangle
   for (size_t i = 0; i < fig.panels.size(); ++i) {
-    const PanelContext ctx{doc, sets, spec, fig.panels[i], static_cast<int>(i) + 1, pt};
+    const PanelContext ctx{doc, sets, spec, fig.panels[i], static_cast<int>(i) + 1, pt,
+                           rects[i].w / std::max(1.0f, rects[i].h)};
     PanelPlot plot = buildPanel(ctx);
     const viz::PlotArea area = viz::drawPlot(frame, rects[i], plot.plot, pt);
     if (plot.underlay) plot.underlay(frame, area);

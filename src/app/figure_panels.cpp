@@ -13,18 +13,6 @@
 namespace ambient::app {
 namespace {
 
-// "platform.omega" -> "ω", "beanie.2.phi" -> "φ_2": how a key reads in a legend
-std::string prettyKey(const std::string& key) {
-  const size_t dot = key.rfind('.');
-  const std::string last = dot == std::string::npos ? key : key.substr(dot + 1);
-  static const std::vector<std::pair<std::string, std::string>> names = {
-      {"omega", "ω"}, {"theta", "θ"}, {"phi", "φ"}, {"kappa", "κ"}, {"impact_angle", "α"},
-      {"amplitude", "A"}, {"kd", "K_d"}, {"kp", "K_p"}};
-  for (const auto& [k, v] : names)
-    if (last == k) return v;
-  return last;
-}
-
 // "J_LT1" -> "J_{LT}" (one beanie) or "J_{LT,1}"; "theta2" -> "θ_2"
 std::string prettyColumn(const std::string& column, int beanies) {
   static const std::vector<std::pair<std::string, std::string>> bases = {
@@ -41,6 +29,17 @@ std::string prettyColumn(const std::string& column, int beanies) {
 }
 
 }  // namespace
+
+std::string prettyKey(const std::string& key) {
+  const size_t dot = key.rfind('.');
+  const std::string last = dot == std::string::npos ? key : key.substr(dot + 1);
+  static const std::vector<std::pair<std::string, std::string>> names = {
+      {"omega", "ω"}, {"theta", "θ"}, {"phi", "φ"}, {"kappa", "κ"}, {"impact_angle", "α"},
+      {"amplitude", "A"}, {"kd", "K_d"}, {"kp", "K_p"}};
+  for (const auto& [k, v] : names)
+    if (last == k) return v;
+  return last;
+}
 
 viz::PlotAxes panelAxes(const scene::PanelSpec& p) {
   viz::PlotAxes a;
@@ -150,25 +149,31 @@ PanelPlot sweepPanel(const PanelContext& ctx) {
   }
   std::vector<std::vector<double>> results(points.size());
   sim::parallelFor(static_cast<int>(points.size()), 0, [&](int i) { results[i] = evaluateMetric(points[i]); });
+  return sweepPlot({ctx.spec, base.spec.beanie, base.label, p}, results);
+}
 
+PanelPlot sweepPlot(const SweepPlotContext& ctx, const std::vector<std::vector<double>>& results) {
+  const scene::SweepSpec& sweep = ctx.spec.sweep;
+  const scene::PanelSpec& p = ctx.panel;
   PanelPlot out;
   out.plot.axes = panelAxes(p);
-  const double m1 = base.spec.beanie.beanies.at(0).m;
+  const double m1 = ctx.beanies.beanies.at(0).m;
   std::vector<double> x;
-  for (double v : sweep.values) x.push_back(p.x == "M/m" ? v / m1 : v);
+  for (size_t i = 0; i < results.size() && i < sweep.values.size(); ++i)
+    x.push_back(p.x == "M/m" ? sweep.values[i] / m1 : sweep.values[i]);
   if (out.plot.axes.xlabel.empty()) out.plot.axes.xlabel = p.x == "M/m" ? "M/m" : prettyKey(sweep.parameter);
 
   // which metric columns become series
-  const int n = static_cast<int>(base.spec.beanie.beanies.size());
+  const int n = static_cast<int>(ctx.beanies.beanies.size());
   std::vector<std::pair<int, std::string>> cols;
-  if (p.y == "xi_mean") cols.push_back({0, base.label.empty() ? "ξ_{mean}" : base.label});
+  if (p.y == "xi_mean") cols.push_back({0, ctx.label.empty() ? "ξ_{mean}" : ctx.label});
   else if (p.y == "dtheta") cols.push_back({n, "θ_2 − θ_1"});
   else
     for (int i = 0; i < n; ++i) cols.push_back({i, "θ_{" + std::to_string(i + 1) + ",∞}"});
   for (size_t c = 0; c < cols.size(); ++c) {
     viz::PlotSeries s;
     s.x = x;
-    for (const auto& r : results) s.y.push_back(r[cols[c].first]);
+    for (size_t i = 0; i < x.size(); ++i) s.y.push_back(results[i][cols[c].first]);
     s.label = cols[c].second;
     s.color = viz::agentColor(ctx.spec.view, static_cast<int>(c));
     s.markers = true;
@@ -180,7 +185,7 @@ PanelPlot sweepPanel(const PanelContext& ctx) {
   if (out.plot.axes.ylabel.empty() && cols.size() == 1) out.plot.axes.ylabel = cols[0].second;
 
   // ω_nat = sqrt(k/B) and ω_mod = sqrt(k(B+C)/(BC)) of beanie 1, and the band between them
-  const sim::BeanieParams& b = base.spec.beanie.beanies.at(0);
+  const sim::BeanieParams& b = ctx.beanies.beanies.at(0);
   const double w_nat = std::sqrt(b.k / b.B), w_mod = std::sqrt(b.k * (b.B + b.C) / (b.B * b.C));
   bool nat = false, mod = false;
   for (const std::string& m : p.marks) {

@@ -18,6 +18,7 @@ struct PanelContext {
   const scene::PanelSpec& panel;
   int number;                             // 1-based, for messages
   float px_per_pt;
+  double aspect;                          // width / height of the panel's rectangle
 };
 
 struct PanelPlot {
@@ -45,5 +46,19 @@ std::vector<PanelRun> panelRuns(const PanelContext& ctx);
 
 // axes common to every kind: titles, labels, log scales, limits
 viz::PlotAxes panelAxes(const scene::PanelSpec& panel);
+
+// "platform.omega" -> "ω", "beanie.2.phi" -> "φ": how a key reads in a legend or caption
+std::string prettyKey(const std::string& key);
+
+// A sweep plot (sweep panels, the sweep animation): the metric against spec.sweep's parameter.
+struct SweepPlotContext {
+  const scene::SceneSpec& spec;             // sweep values, colours
+  const sim::BeanieSystemSpec& beanies;     // m_1 for "M/m", ω_nat/ω_mod of beanie 1, the count
+  const std::string& label;                 // the ξ_mean series' name ("" = "ξ_{mean}")
+  const scene::PanelSpec& panel;            // axes, x, y and marks
+};
+// One series per plotted column of `results` (evaluateMetric rows for the first
+// results.size() sweep values), the marks panel.marks names and the ω_nat..ω_mod band.
+PanelPlot sweepPlot(const SweepPlotContext& ctx, const std::vector<std::vector<double>>& results);
 
 }  // namespace ambient::app

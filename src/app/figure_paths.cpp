@@ -99,7 +99,8 @@ void addVortexPaths(PanelPlot& out, VortexPaths paths, const std::string& prefix
     if (!positive && !neg) v.label = "κ < 0", neg = true;
     const std::string name = prefix + "vortex " + std::to_string(k + 1);
     out.add(v, name);
-    addEnds(out, v, ends);
+    // ends of a few vortices (an impact) help; of a hundred (a controlled run) they clutter
+    if (paths.vortices.size() <= 4) addEnds(out, v, ends);
   }
   paths.body.color = viz::palette::kInk;
   paths.body.width_pt = 1.8f;
@@ -153,6 +154,9 @@ PanelPlot snapshotPanel(const PanelContext& ctx) {
   auto spec = std::make_shared<scene::SceneSpec>(panelRuns(ctx).front().spec);
   const double at = ctx.panel.at >= 0 ? ctx.panel.at : spec->simulate.t_end;
   spec->view.overlay = false;
+  // a snapshot shows the flow, not the path markers (unless the scene lists layers)
+  if (spec->view.layers.empty()) spec->view.layers = {"flow", "streamlines", "trails", "vortices", "body"};
+  if (!spec->view.streamlines) std::erase(spec->view.layers, std::string("streamlines"));
   auto view = std::make_shared<viz::VortexView>(*spec, 1, 1);
   view->setPointScale(0.7f * ctx.px_per_pt);
   auto run = std::make_shared<sim::VortexRun>(spec->vortex, spec->simulate.integrator());
@@ -170,7 +174,7 @@ PanelPlot snapshotPanel(const PanelContext& ctx) {
   out.plot.axes = panelAxes(ctx.panel);
   out.plot.axes.equal_aspect = true;
   out.plot.axes.grid = false;
-  const viz::WorldRect cam = view->camera(run->state(), 1.0);
+  const viz::WorldRect cam = view->camera(run->state(), 0.85 * ctx.aspect);
   if (!out.plot.axes.xlim) out.plot.axes.xlim = std::make_pair(cam.xmin, cam.xmax);
   if (!out.plot.axes.ylim) out.plot.axes.ylim = std::make_pair(cam.ymin, cam.ymax);
   if (out.plot.axes.title.empty()) out.plot.axes.title = "t = " + viz::fixed(at, 2);

@@ -41,6 +41,9 @@ CLI::App* addRender(CLI::App& app, RenderArgs& a) {
       ->check(CLI::Range(0, 51));
   c->add_option("--preset", a.preset, "x264 preset, ultrafast..veryslow (default veryfast; medium for finals)");
   c->add_option("--data", a.data, "Scenes with a [figure]: write the plotted data (panel, series, x, y) as CSV");
+  c->add_flag("--sweep", a.sweep,
+              "Scenes with a [sweep]: step through its values, each run ([render] sweep_seconds, "
+              "default 2 s) beside the growing response curve");
   return c;
 }
 

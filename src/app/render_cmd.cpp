@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <exception>
+#include <functional>
 #include <thread>
 
 #include "app/animation.h"
@@ -14,6 +15,7 @@
 #include "app/figure.h"
 #include "app/progress.h"
 #include "app/signals.h"
+#include "app/sweep_animation.h"
 #include "output/bounded_queue.h"
 #include "output/mp4_sink.h"
 #include "output/png_sink.h"
@@ -106,15 +108,15 @@ struct Queued {
   viz::Frame frame;
 };
 
-int renderFrames(const scene::SceneSpec& spec, const RenderArgs& args, OutputKind kind) {
-  const Timeline tl = Timeline::of(spec);
-  const auto [first, last] = frameRange(args.frames, tl.frames);
+// Frames [first, last) of `total` (--frames) through the pipeline: frameAt(i) runs on the
+// simulation thread with i increasing from `first`, the images go to a video or sequence sink.
+int renderFrames(const scene::SceneSpec& spec, const RenderArgs& args, OutputKind kind, int total,
+                 const std::function<viz::Frame(int)>& frameAt) {
+  const auto [first, last] = frameRange(args.frames, total);
   const int w = spec.render.width, h = spec.render.height;
 
   // while x264 has both cores, one llvmpipe thread draws fastest (unless the user chose)
   if (kind == OutputKind::Video && spec.render.msaa == 0) setenv("LP_NUM_THREADS", "1", 0);
-  auto anim = makeAnimation(spec, tl, w, h);
-  anim->prepare(tl.t_end);
   render::Renderer renderer({w, h, spec.render.msaa});
 
   std::unique_ptr<output::FrameSink> sink;
@@ -136,10 +138,8 @@ int renderFrames(const scene::SceneSpec& spec, const RenderArgs& args, OutputKin
   std::exception_ptr sim_error;
   std::thread producer([&] {
     try {
-      for (int i = 0; i < last && !stopRequested(); ++i) {
-        viz::Frame f = anim->frameAt(tl.frameTime(i));
-        if (i >= first && !queue.push({i, std::move(f)})) break;
-      }
+      for (int i = first; i < last && !stopRequested(); ++i)
+        if (!queue.push({i, frameAt(i)})) break;
     } catch (...) {
       sim_error = std::current_exception();
     }
@@ -181,6 +181,34 @@ int renderFrames(const scene::SceneSpec& spec, const RenderArgs& args, OutputKin
   return kOk;
 }
 
+// the scene's animation over [0, t_end]; frames before --frames A need no picture (the
+// animation records every trail sample up to the first time it is asked for)
+int renderAnimation(const scene::SceneSpec& spec, const RenderArgs& args, OutputKind kind) {
+  const Timeline tl = Timeline::of(spec);
+  auto anim = makeAnimation(spec, tl, spec.render.width, spec.render.height);
+  anim->prepare(tl.t_end);
+  return renderFrames(spec, args, kind, tl.frames, [&](int i) { return anim->frameAt(tl.frameTime(i)); });
+}
+
+// --sweep: every sweep value's run beside the growing response curve (sweep_animation.h)
+int renderSweep(const scene::SceneDocument& doc, const scene::SceneSpec& spec, const RenderArgs& args,
+                OutputKind kind) {
+  if (!spec.sweep.present) throw UsageError("--sweep: " + args.scene + " has no [sweep] section");
+  if (args.at) throw UsageError("--at does not apply to --sweep (a still shows the last sweep value at t_end)");
+  if (!args.data.empty()) throw UsageError("--data writes a figure's data: render the [figure] without --sweep");
+  if (kind == OutputKind::Still && !args.frames.empty())
+    throw UsageError("--frames applies to videos and PNG sequences, not a .png still");
+  SweepAnimation sweep(doc, overridesFor(args), spec, args.quiet);
+  if (kind != OutputKind::Still)
+    return renderFrames(spec, args, kind, sweep.frames(), [&](int i) { return sweep.frameAt(i); });
+  // a still: the last frame, the whole curve beside the last value's run at t_end
+  render::Renderer renderer({spec.render.width, spec.render.height, spec.render.msaa});
+  auto sink = output::makePngSink(args.output);
+  sink->write(renderer.draw(sweep.frameAt(sweep.frames() - 1)), 0);
+  sink->finish();
+  return kOk;
+}
+
 }  // namespace
 
 int runRender(const RenderArgs& args) {
@@ -198,6 +226,7 @@ int runRender(const RenderArgs& args) {
     spec.render.height = h;
   }
   installStopHandlers();
+  if (args.sweep) return renderSweep(doc, spec, args, kind);
   if (kind == OutputKind::Still) {
     if (!args.frames.empty()) throw UsageError("--frames applies to videos and PNG sequences, not a .png still");
     // a [figure] scene renders its figure; --at T asks for the picture of the system instead
@@ -207,7 +236,7 @@ int runRender(const RenderArgs& args) {
   }
   if (!args.data.empty()) throw UsageError("--data writes a figure's data: render the [figure] to a .png");
   if (args.at) throw UsageError("--at applies to a .png still; for a part of a video use --frames A:B");
-  return renderFrames(spec, args, kind);
+  return renderAnimation(spec, args, kind);
 }
 
 }  // namespace ambient::app

@@ -31,6 +31,7 @@ void readSimulate(Section& top, SceneSpec& spec) {
   sim.t_end = s.number("t_end", sim.t_end, Range::Positive);
   sim.rtol = s.number("rtol", sim.rtol, Range::Positive);
   sim.atol = s.number("atol", sim.atol, Range::Positive);
+  sim.max_steps = s.integer("max_steps", 5'000'000, 100, 2'000'000'000);
   if (sim.rtol >= 1) s.fail("rtol", "'rtol' in [simulate] must be < 1 (got " + std::to_string(sim.rtol) + ")");
   s.finish();
 }
@@ -51,6 +52,7 @@ void readRender(Section& top, SceneSpec& spec) {
   r.msaa = s.integer("msaa", r.msaa, 0, 16);
   r.png = s.choice("png", r.png, {"fast", "small"});
   r.scale = s.number("scale", r.scale, Range::Positive);
+  r.sweep_seconds = s.number("sweep_seconds", r.sweep_seconds, Range::Positive);
   s.finish();
 }
 

@@ -23,7 +23,14 @@ struct SimulateSpec {
   double t_end = 60;     // s, simulated span
   double rtol = 1e-8;
   double atol = 1e-10;
-  sim::IntegratorOptions integrator() const { return {rtol, atol}; }
+  long max_steps = 5'000'000;  // a run needing more stops with a message (tighten rtol/atol)
+  sim::IntegratorOptions integrator() const {
+    sim::IntegratorOptions o;
+    o.rtol = rtol;
+    o.atol = atol;
+    o.max_steps = max_steps;
+    return o;
+  }
 };
 
 // [render]
@@ -37,6 +44,7 @@ struct RenderSpec {
   int msaa = 0;                      // samples (0 = analytic anti-aliasing)
   std::string png = "fast";          // fast | small
   double scale = 1;                  // line width / text scale relative to a 1080p frame
+  double sweep_seconds = 2;          // --sweep: s of video per sweep value
 };
 
 // [view]: what to draw and how (consumed by viz/)
