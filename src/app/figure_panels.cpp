@@ -142,11 +142,7 @@ PanelPlot sweepPanel(const PanelContext& ctx) {
   std::vector<std::string> sets = ctx.sets;
   sets.insert(sets.end(), p.set.begin(), p.set.end());
   std::vector<scene::SceneSpec> points;
-  for (double v : sweep.values) {
-    std::vector<std::string> s = sets;
-    s.push_back(sweep.parameter + "=" + formatNumber(v));
-    points.push_back(ctx.doc.spec(s));
-  }
+  for (double v : sweep.values) points.push_back(sweepPointSpec(ctx.doc, sets, sweep, v));
   std::vector<std::vector<double>> results(points.size());
   sim::parallelFor(static_cast<int>(points.size()), 0, [&](int i) { results[i] = evaluateMetric(points[i]); });
   return sweepPlot({ctx.spec, base.spec.beanie, base.label, p}, results);

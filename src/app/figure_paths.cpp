@@ -158,7 +158,7 @@ PanelPlot snapshotPanel(const PanelContext& ctx) {
   if (spec->view.layers.empty()) spec->view.layers = {"flow", "streamlines", "trails", "vortices", "body"};
   if (!spec->view.streamlines) std::erase(spec->view.layers, std::string("streamlines"));
   auto view = std::make_shared<viz::VortexView>(*spec, 1, 1);
-  view->setPointScale(0.7f * ctx.px_per_pt);
+  view->setPointScale(0.5f * ctx.px_per_pt);
   auto run = std::make_shared<sim::VortexRun>(spec->vortex, spec->simulate.integrator());
   viz::VortexExtents extents;
   for (double t : sampleTimes(0, at, 600)) {

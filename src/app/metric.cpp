@@ -1,10 +1,24 @@
 // Metrics of a scene point: mean forward speed (Figs 3.5, 3.6) or asymptotic headings (Fig 4.3).
 #include "app/metric.h"
 
+#include "app/csv_writer.h"
 #include "app/errors.h"
 #include "sim/beanie_metrics.h"
 
 namespace ambient::app {
+
+scene::SceneSpec sweepPointSpec(const scene::SceneDocument& doc, std::vector<std::string> sets,
+                                const scene::SweepSpec& sweep, double value) {
+  sets.push_back(sweep.parameter + "=" + formatNumber(value));
+  try {
+    return doc.spec(sets);
+  } catch (const scene::SceneError& e) {
+    std::string why = e.what();
+    const std::string prefix = "--set " + sets.back() + ": ";
+    if (why.rfind(prefix, 0) == 0) why = why.substr(prefix.size());
+    throw scene::SceneError(sweep.parameter_where + ": [sweep] parameter '" + sweep.parameter + "': " + why);
+  }
+}
 
 std::vector<std::string> metricColumns(const scene::SceneSpec& spec) {
   if (spec.sweep.metric == "mean_forward_speed") return {"xi_mean", "T"};

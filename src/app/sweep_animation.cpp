@@ -26,20 +26,6 @@ constexpr float kPlotAspect = 0.85f;
 // the value's caption, points of the run's scale
 constexpr float kCaptionPt = 40;
 
-// the scene at one sweep value; a bad parameter key is reported at the [sweep] entry
-scene::SceneSpec pointSpec(const scene::SceneDocument& doc, std::vector<std::string> sets,
-                           const scene::SweepSpec& sweep, double value) {
-  sets.push_back(sweep.parameter + "=" + formatNumber(value));
-  try {
-    return doc.spec(sets);
-  } catch (const scene::SceneError& e) {
-    std::string why = e.what();
-    const std::string prefix = "--set " + sets.back() + ": ";
-    if (why.rfind(prefix, 0) == 0) why = why.substr(prefix.size());
-    throw scene::SceneError(sweep.parameter_where + ": [sweep] parameter '" + sweep.parameter + "': " + why);
-  }
-}
-
 // the first [figure] sweep panel, else one plotting the metric's natural column
 scene::PanelSpec curvePanel(const scene::SceneSpec& spec) {
   scene::PanelSpec p;
@@ -93,7 +79,7 @@ SweepAnimation::SweepAnimation(const scene::SceneDocument& doc, const std::vecto
   if (!spec.sweep.present) throw UsageError(spec.path + " has no [sweep] section");
   // every value's scene, validated before any work, drawn at the base scene's (even) size
   for (double v : spec.sweep.values) {
-    points_.push_back(pointSpec(doc, sets, spec.sweep, v));
+    points_.push_back(sweepPointSpec(doc, sets, spec.sweep, v));
     points_.back().render = spec.render;
   }
   const double frames = std::lround(spec.render.sweep_seconds * spec.render.fps);

@@ -11,26 +11,6 @@
 #include "sim/parallel.h"
 
 namespace ambient::app {
-namespace {
-
-// the scene at one sweep value; a bad parameter key is reported at the [sweep] entry
-scene::SceneSpec pointSpec(const scene::SceneDocument& doc, const SceneArgs& args,
-                           const scene::SweepSpec& sweep, double value) {
-  std::vector<std::string> sets = args.sets;
-  sets.push_back(sweep.parameter + "=" + formatNumber(value));
-  try {
-    return doc.spec(sets);
-  } catch (const scene::SceneError& e) {
-    std::string why = e.what();
-    const std::string prefix = "--set " + sets.back() + ": ";
-    if (why.rfind(prefix, 0) == 0) why = why.substr(prefix.size());
-    throw scene::SceneError(sweep.parameter_where + ": [sweep] parameter '" + sweep.parameter +
-                            "': " + why);
-  }
-}
-
-}  // namespace
-
 int runSweep(const SweepArgs& args) {
   const scene::SceneDocument doc(args.scene);
   const scene::SceneSpec base = doc.spec(args.sets);
@@ -40,7 +20,7 @@ int runSweep(const SweepArgs& args) {
 
   // build (and so validate) every point before any work starts
   std::vector<scene::SceneSpec> points;
-  for (double v : sweep.values) points.push_back(pointSpec(doc, args, sweep, v));
+  for (double v : sweep.values) points.push_back(sweepPointSpec(doc, args.sets, sweep, v));
 
   std::vector<std::vector<double>> results(points.size());
   Progress progress("sweep", static_cast<long>(points.size()), args.quiet);

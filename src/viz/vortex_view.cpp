@@ -72,8 +72,8 @@ void VortexView::drawFlow(Panel& p, const sim::VortexState& s) const {
   o.nx = spec_.view.arrows_x;
   o.ny = spec_.view.arrows_y > 0 ? spec_.view.arrows_y : std::max(1, int(std::lround(o.nx / aspect)));
   o.speed_color = spec_.view.arrow_speed_color;
-  o.shaft_px = 1.3f * pt_;
-  o.head_px = 5.5f * pt_;
+  o.shaft_px = 1.8f * pt_;
+  o.head_px = 8.0f * pt_;
   const auto velocity = [&](std::complex<double> z) { return s.fluidVelocity(z + shift) - U; };
   const auto inside = [&](std::complex<double> z) { return std::abs(z + shift - s.centre()) < 1.04 * R; };
   speed_range_ = addArrowGrid(p.items, p.world, velocity, inside, o);
@@ -111,7 +111,7 @@ void VortexView::drawVortices(Panel& p, const sim::VortexState& s) const {
     const double kap = s.kappa()[k];
     Disc d;
     d.center = toView(s.x()[k], s.y()[k], s);
-    d.radius = float((3.0 + 4.5 * std::sqrt(std::abs(kap) / (kmax > 0 ? kmax : 1))) * pt_);
+    d.radius = float((4.5 + 6.0 * std::sqrt(std::abs(kap) / (kmax > 0 ? kmax : 1))) * pt_);
     d.radius_px = true;
     d.fill = kap >= 0 ? palette::kPositive : palette::kNegative;
     d.outline = Color{1, 1, 1, 0.9f};

@@ -40,3 +40,7 @@ ambient_golden(NAME beanie_passive_t30 SCENE beanie_passive.toml AT 30 SIZE 480x
 ambient_golden(NAME fig3_3_passive_momenta SCENE fig3_3_passive_momenta.toml SIZE 640x400)
 ambient_golden(NAME fig3_5_frequency_response SCENE fig3_5_frequency_response.toml SIZE 640x400)
 ambient_golden(NAME fig4_2_entrainment SCENE fig4_2_entrainment.toml SIZE 900x380)
+
+# flow fields: normalized arrows around the cylinder, vortices by sign, trails
+ambient_golden(NAME fig5_3_ejection_flow SCENE fig5_3_ejection_flow.toml SIZE 900x340)
+ambient_golden(NAME fig5_4_impact_t7 SCENE fig5_4_impact_flow.toml AT 7 SIZE 480x270)
