@@ -2,6 +2,8 @@
 // The CLI: parses options, runs a subcommand, maps errors onto exit codes (errors.h).
 #include <CLI/CLI.hpp>
 
+#include <malloc.h>
+
 #include <cstdio>
 
 #include "app/commands.h"
@@ -97,6 +99,10 @@ int fail(int code, const std::string& message) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // 8 MB frame buffers are allocated and freed every frame on several threads; keep them in the
+  // heap instead of fresh mmaps, whose page faults and zeroing cost ~15 % of a 1080p render
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
   CLI::App app{"ambient: agents coupled through an ambient medium, simulated and rendered headless"};
   app.set_version_flag("--version", std::string("ambient ") + AMBIENT_VERSION);
   app.require_subcommand(1);

@@ -82,7 +82,15 @@ void GlContext::createFramebuffers() {
       throw RenderError("render: resolve framebuffer incomplete");
   }
   glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
-  scratch_.resize(static_cast<size_t>(width_) * height_ * 4);
+
+  // top-down read back if Mesa offers it, else a scratch buffer for the row flip
+  GLint extensions = 0;
+  glGetIntegerv(GL_NUM_EXTENSIONS, &extensions);
+  for (GLint i = 0; i < extensions && !pack_invert_; ++i) {
+    const char* name = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, static_cast<GLuint>(i)));
+    pack_invert_ = name && std::strcmp(name, "GL_MESA_pack_invert") == 0;
+  }
+  if (!pack_invert_) scratch_.resize(static_cast<size_t>(width_) * height_ * 4);
 }
 
 void GlContext::makeCurrent() {
@@ -106,13 +114,20 @@ void GlContext::readPixels(uint8_t* rgba) {
     source = resolve_fbo_;
   }
 
-  // GL rows are bottom-up; copy them reversed so row 0 is the top
+  // GL rows are bottom-up. Mesa's GL_MESA_pack_invert returns them top-down straight into
+  // the image (saving an 8 MB copy per 1080p frame); elsewhere copy them reversed
   glBindFramebuffer(GL_READ_FRAMEBUFFER, source);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, scratch_.data());
-  const size_t row = static_cast<size_t>(width_) * 4;
-  for (int y = 0; y < height_; ++y)
-    std::memcpy(rgba + y * row, scratch_.data() + (height_ - 1 - y) * row, row);
+  if (pack_invert_) {
+    glPixelStorei(GL_PACK_INVERT_MESA, GL_TRUE);
+    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+    glPixelStorei(GL_PACK_INVERT_MESA, GL_FALSE);
+  } else {
+    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, scratch_.data());
+    const size_t row = static_cast<size_t>(width_) * 4;
+    for (int y = 0; y < height_; ++y)
+      std::memcpy(rgba + y * row, scratch_.data() + (height_ - 1 - y) * row, row);
+  }
   glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
   if (GLenum err = glGetError(); err != GL_NO_ERROR)
     throw RenderError("render: GL error " + std::to_string(err) + " during draw/read back");

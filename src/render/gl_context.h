@@ -35,6 +35,7 @@ class GlContext {
   unsigned draw_fbo_ = 0, draw_color_ = 0, draw_depth_ = 0;
   unsigned resolve_fbo_ = 0, resolve_color_ = 0;
   std::vector<uint8_t> scratch_;          // bottom-up rows from glReadPixels
+  bool pack_invert_ = false;              // GL_MESA_pack_invert: read rows top-down
 };
 
 }  // namespace ambient::render
