@@ -1,28 +1,31 @@
-// The vortex animation: VortexRun (sim) + VortexView (viz) on the timeline's sample grid.
+#pragma once
+// The animation of one system, generic over it: a simulation run sampled on the timeline's
+// trail grid, a view that records every sample and draws a frame. A System provides
+//   Run, View, Extents;  makeRun(spec);  addExtent(extents, run);  record(view, run);
+//   build(view, run)  (the picture at run.time()).
+#include <algorithm>
 #include <memory>
 
 #include "app/animation.h"
 #include "app/errors.h"
-#include "sim/vortex_system.h"
-#include "viz/vortex_view.h"
 
 namespace ambient::app {
-namespace {
 
-class VortexAnimation : public Animation {
+template <class System>
+class GridAnimation : public Animation {
  public:
-  VortexAnimation(const scene::SceneSpec& spec, const Timeline& tl, int width, int height)
+  GridAnimation(const scene::SceneSpec& spec, const Timeline& tl, int width, int height)
       : spec_(spec), timeline_(tl), view_(spec_, width, height) {
     restart();
   }
 
   void prepare(double t_last) override {
-    // the body's path over the whole run, for the fixed "fit" camera
-    viz::VortexExtents extents;
+    // the extent of the whole run on the same grid the trails use
+    typename System::Extents extents;
     for (long k = 0;; ++k) {
       const double t = std::min(timeline_.sampleTime(k), t_last);
       advance(t);
-      extents.add(run_->state());
+      System::addExtent(extents, *run_);
       if (t >= t_last) break;
     }
     view_.setExtents(extents);
@@ -30,19 +33,20 @@ class VortexAnimation : public Animation {
   }
 
   viz::Frame frameAt(double t) override {
+    // record every grid sample up to t, then t itself when it falls between grid points
     for (;; ++next_sample_) {
       const double ts = timeline_.sampleTime(next_sample_);
       if (ts > t) break;
       advance(ts);
-      view_.record(ts, run_->state());
+      System::record(view_, *run_);
       last_t_ = ts;
     }
     if (last_t_ != t) {
       advance(t);
-      view_.record(t, run_->state());
+      System::record(view_, *run_);
       last_t_ = t;
     }
-    return view_.build(t, run_->state());
+    return System::build(view_, *run_);
   }
 
   long rhsEvaluations() const override { return rhs_total_ + run_->rhsEvaluations(); }
@@ -50,7 +54,7 @@ class VortexAnimation : public Animation {
  private:
   void restart() {
     if (run_) rhs_total_ += run_->rhsEvaluations();
-    run_ = std::make_unique<sim::VortexRun>(spec_.vortex, spec_.simulate.integrator());
+    run_ = System::makeRun(spec_);
     next_sample_ = 0;
     last_t_ = -1;
   }
@@ -60,20 +64,13 @@ class VortexAnimation : public Animation {
       throw SimulationError("simulation of " + spec_.path + " failed: " + run_->status().message);
   }
 
-  scene::SceneSpec spec_;
+  scene::SceneSpec spec_;  // owned: the view keeps a reference to it
   Timeline timeline_;
-  viz::VortexView view_;
-  std::unique_ptr<sim::VortexRun> run_;
+  typename System::View view_;
+  std::unique_ptr<typename System::Run> run_;
   long next_sample_ = 0;
   long rhs_total_ = 0;
   double last_t_ = -1;
 };
-
-}  // namespace
-
-std::unique_ptr<Animation> makeVortexAnimation(const scene::SceneSpec& spec, const Timeline& tl,
-                                               int width, int height) {
-  return std::make_unique<VortexAnimation>(spec, tl, width, height);
-}
 
 }  // namespace ambient::app
