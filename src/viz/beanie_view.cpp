@@ -41,6 +41,10 @@ bool BeanieView::layer(const char* name) const {
   return std::find(l.begin(), l.end(), name) != l.end();
 }
 
+Color BeanieView::ground() const {
+  return toColor(layer("platform") ? spec_.view.platform : spec_.view.background);
+}
+
 void BeanieView::setExtents(const BeanieExtents& extents) { extents_ = extents; }
 
 Eigen::Vector2d BeanieView::platformOffset(const Eigen::Vector2d& platform) const {
@@ -126,7 +130,7 @@ void BeanieView::drawTrails(Panel& p, double t) const {
     if (window > 0) {
       const size_t n = l.points.size();
       for (size_t k = 0; k < n; ++k)
-        l.colors.push_back(withAlpha(l.color, 0.1f + 0.9f * float(k) / float(n - 1)));
+        l.colors.push_back(over(l.color, 0.1f + 0.9f * float(k) / float(n - 1), ground()));
     }
     p.items.emplace_back(std::move(l));
   }
@@ -159,7 +163,7 @@ void BeanieView::drawBeanie(Panel& p, int i, double x, double y, const sim::Bean
   Polyline outline;
   outline.points = body.points;
   outline.closed = true;
-  outline.color = withAlpha(c, alpha);
+  outline.color = over(c, alpha, ground());
   outline.width_px = 2.2f * pt_;
   p.items.emplace_back(std::move(body));
   p.items.emplace_back(std::move(outline));
@@ -180,7 +184,7 @@ void BeanieView::drawBeanie(Panel& p, int i, double x, double y, const sim::Bean
   const Pose2 rp{x, y, b.theta + b.phi};
   Polyline mark;
   mark.points = {rp.apply(0, 0), rp.apply(0.33 * L, 0)};
-  mark.color = withAlpha(palette::kInk, alpha);
+  mark.color = over(palette::kInk, alpha, ground());
   mark.width_px = 2.4f * pt_;
   p.items.emplace_back(std::move(mark));
   Disc com;

@@ -54,6 +54,7 @@ class BeanieView {
   void drawBeanie(Panel& p, int i, double x, double y, const sim::BeaniePose& pose, float alpha) const;
   void fillOverlay(Frame& f, const BeanieSample& s) const;
   bool layer(const char* name) const;
+  Color ground() const;  // what strokes are drawn over: the plate, or the background
 
   const scene::SceneSpec& spec_;
   int width_, height_;

@@ -12,6 +12,12 @@ inline Color toColor(const scene::Rgba& c) { return {c.r, c.g, c.b, c.a}; }
 inline Color withAlpha(Color c, float a) { return {c.r, c.g, c.b, a}; }
 // linear mix of two colours, f = 0 gives a
 Color mix(const Color& a, const Color& b, float f);
+// `c` at opacity `alpha` over an opaque `ground`, as an opaque colour. Strokes use this instead
+// of real translucency: a translucent polyline's segments meet with visible beads, an opaque
+// one's don't, and over a plain ground the two look the same.
+inline Color over(const Color& c, float alpha, const Color& ground) {
+  return mix(Color{ground.r, ground.g, ground.b, 1}, Color{c.r, c.g, c.b, 1}, alpha);
+}
 
 // agent i's colour: the scene's [[beanie]] color if set, else the built-in palette
 Color agentColor(const scene::ViewSpec& view, int i);

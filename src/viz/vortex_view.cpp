@@ -80,7 +80,7 @@ void VortexView::drawFlow(Panel& p, const sim::VortexState& s) const {
   if (layer("streamlines")) {
     const auto psi = [&](std::complex<double> z) { return s.streamFunction(z + shift); };
     addContours(p.items, p.world, psi, inside, 240, int(240 / aspect), 24,
-                withAlpha(palette::kInk, 0.55f), 1.1f * pt_);
+                over(palette::kInk, 0.55f, toColor(spec_.view.background)), 1.1f * pt_);
   }
 }
 
@@ -97,7 +97,8 @@ void VortexView::drawTrails(Panel& p) const {
         l.points[i].y -= body_path_[offset + i].y;
       }
     }
-    l.color = withAlpha(vortex_positive_[k] ? palette::kPositive : palette::kNegative, 0.45f);
+    l.color = over(vortex_positive_[k] ? palette::kPositive : palette::kNegative, 0.45f,
+                   toColor(spec_.view.background));
     l.width_px = 1.2f * pt_;
     p.items.emplace_back(std::move(l));
   }
