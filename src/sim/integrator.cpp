@@ -108,7 +108,8 @@ bool DormandPrince::step(double h_limit) {
   // one accepted step of at most h_limit; retries with smaller steps on rejection
   for (;;) {
     if (n_accepted_ + n_rejected_ >= opt_.max_steps) {
-      fail(t_, "too many steps (" + std::to_string(opt_.max_steps) + ")");
+      fail(t_, "too many steps (" + std::to_string(opt_.max_steps) +
+                   "; a near-singular state: tighten rtol/atol, or raise max_steps)");
       return false;
     }
     const double h = std::min(h_, h_limit);

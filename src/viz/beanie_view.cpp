@@ -152,10 +152,14 @@ void BeanieView::drawGhosts(Panel& p, double t) const {
 
 void BeanieView::drawBeanie(Panel& p, int i, double x, double y, const sim::BeaniePose& b,
                             float alpha) const {
-  const double L = body_;
+  // when the camera is far out, draw the body as a glyph at least ~30 pt long (scaled about its
+  // centre of mass, wheel included) so it stays visible; close up it is to scale
+  const double px_per_unit = p.viewport.h / (p.world.ymax - p.world.ymin);
+  const double glyph = std::max(1.0, 30.0 * pt_ / (2.2 * body_ * px_per_unit));
+  const double L = body_ * glyph;
   const Pose2 pose{x, y, b.theta};
   const Color c = agentColor(spec_.view, i);
-  const double a = spec_.beanie.beanies[i].a;
+  const double a = spec_.beanie.beanies[i].a * glyph;
   // body: an egg from behind the wheel to the nose, tinted with the agent colour
   Polygon body;
   body.points = place(pose, eggOutline(1.35 * L, 0.85 * L, 0.62 * L, 72));
