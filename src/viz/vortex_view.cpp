@@ -160,12 +160,28 @@ void VortexView::drawPath(Panel& p, const sim::VortexState& s) const {
   p.items.emplace_back(now);
 }
 
+void VortexView::drawTarget(Panel& p, const sim::VortexState& s) const {
+  // a PD controller's set-point as a cross
+  const sim::EjectionSpec& e = spec_.vortex.ejection;
+  if (e.controller != sim::EjectionController::Pd && e.controller != sim::EjectionController::VectorPd) return;
+  const Vec2 c = toView(e.target_x, e.target_y, s);
+  const float h = float(0.3 * s.radius());
+  for (const auto& [dx, dy] : {std::pair{h, h}, std::pair{h, -h}}) {
+    Polyline l;
+    l.points = {{c.x - dx, c.y - dy}, {c.x + dx, c.y + dy}};
+    l.color = palette::kInk;
+    l.width_px = 3.0f * pt_;
+    p.items.emplace_back(std::move(l));
+  }
+}
+
 void VortexView::drawPanel(Panel& p, double, const sim::VortexState& s) const {
   if (layer("flow")) drawFlow(p, s);
   if (layer("trails")) drawTrails(p);
   if (layer("body")) drawBody(p, s);
   if (layer("path")) drawPath(p, s);
   if (layer("vortices")) drawVortices(p, s);
+  if (layer("path")) drawTarget(p, s);  // on top: the set-point may lie under the body
 }
 
 Frame VortexView::build(double t, const sim::VortexState& s) const {

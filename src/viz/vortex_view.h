@@ -41,6 +41,7 @@ class VortexView {
   void drawVortices(Panel& p, const sim::VortexState& s) const;
   void drawBody(Panel& p, const sim::VortexState& s) const;
   void drawPath(Panel& p, const sim::VortexState& s) const;
+  void drawTarget(Panel& p, const sim::VortexState& s) const;
   Vec2 toView(double x, double y, const sim::VortexState& s) const;
 
   const scene::SceneSpec& spec_;
