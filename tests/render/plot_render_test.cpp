@@ -4,10 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <string>
 
-#include "image/png.h"
 #include "render/renderer.h"
 #include "viz/figure_layout.h"
 #include "viz/plot.h"
@@ -118,78 +116,6 @@ TEST(PlotRender, Deterministic) {
   const image::Image a = renderer().draw(f1);
   const image::Image b = renderer().draw(f2);
   EXPECT_EQ(a.rgba, b.rgba);
-}
-
-// demo figures for a human look, only when asked for
-TEST(PlotRender, DemoFigures) {
-  const char* dir = std::getenv("AMBIENT_PLOT_DEMO_DIR");
-  if (!dir) GTEST_SKIP() << "set AMBIENT_PLOT_DEMO_DIR to write demo figures";
-  const std::string out = dir;
-  const int w = 1920, h = 1440;
-  const float pt = 300.0f / 72.0f;
-  render::Renderer big(render::RenderOptions{w, h, 0});
-
-  // one plot, print size
-  viz::Frame f = blank(w, h);
-  viz::drawPlot(f, {0, 0, float(w), float(h)}, fullPlot(), pt);
-  image::writePng(big.draw(f), out + "/plot_single.png");
-
-  // four panels: line, log-log, markers, equal-aspect path
-  viz::Frame g = blank(w, h);
-  viz::addFigureTitle(g, "Four panels", pt * 0.5f);
-  const auto rects = viz::layoutPanels(w, h, 4, 2, viz::figureTitlePx(pt * 0.5f));
-  viz::drawPlot(g, rects[0], fullPlot(), pt * 0.5f);
-  Plot loglog;
-  loglog.axes.title = "Spectrum";
-  loglog.axes.xlabel = "f (Hz)";
-  loglog.axes.ylabel = "power";
-  loglog.axes.xlog = loglog.axes.ylog = true;
-  PlotSeries s;
-  for (int i = 0; i <= 80; ++i) {
-    const double x = std::pow(10.0, -1 + 4.0 * i / 80);
-    s.x.push_back(x);
-    s.y.push_back(1e3 / (1 + x * x));
-  }
-  s.color = {0.58f, 0.40f, 0.74f, 1};
-  s.label = "1/(1+f²)";
-  loglog.series = {s};
-  viz::drawPlot(g, rects[1], loglog, pt * 0.5f);
-  Plot scatter;
-  scatter.axes.xlabel = "t (s)";
-  scatter.axes.ylabel = "x_1 (m)";
-  PlotSeries m;
-  for (int i = 0; i < 25; ++i) {
-    m.x.push_back(i * 0.4);
-    m.y.push_back(std::sin(i * 0.4) * 1e-3);
-  }
-  m.markers = true;
-  m.color = {0.84f, 0.15f, 0.16f, 1};
-  m.label = "samples";
-  scatter.series = {m};
-  viz::drawPlot(g, rects[2], scatter, pt * 0.5f);
-  Plot path;
-  path.axes.xlabel = "x (m)";
-  path.axes.ylabel = "y (m)";
-  path.axes.equal_aspect = true;
-  PlotSeries c;
-  for (int i = 0; i <= 200; ++i) {
-    const double t = i * 0.05;
-    c.x.push_back(2 * std::cos(t) + 0.3 * t);
-    c.y.push_back(std::sin(t));
-  }
-  c.color = {0.12f, 0.47f, 0.71f, 1};
-  path.series = {c};
-  viz::drawPlot(g, rects[3], path, pt * 0.5f);
-  image::writePng(big.draw(g), out + "/plot_grid.png");
-
-  // screen size, one px per point, large numbers on a narrow plot beside it
-  viz::Frame small = blank();
-  viz::drawPlot(small, {0, 0, 320, kH}, fullPlot(), 1.0f);
-  Plot wide;
-  wide.axes.xlabel = "n";
-  wide.series = {PlotSeries{{123456.0, 987654.0}, {0.001, 0.002}, "", {0, 0, 0, 1}}};
-  viz::drawPlot(small, {320, 0, 160, kH}, wide, 1.0f);
-  image::writePng(renderer().draw(small), out + "/plot_small.png");
 }
 
 }  // namespace
