@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "app/errors.h"
+#include "app/output_path.h"
 
 namespace ambient::app {
 
@@ -15,7 +16,7 @@ std::string formatNumber(double x) {
 }
 
 CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& header)
-    : temp_(path), columns_(header.size()) {
+    : temp_((makeParentDirectories(path), path)), columns_(header.size()) {
   file_ = std::fopen(temp_.path().c_str(), "w");
   if (!file_) throw UsageError("cannot write " + path + ": " + std::strerror(errno));
   rowText(header);

@@ -13,6 +13,7 @@
 #include "app/commands.h"
 #include "app/errors.h"
 #include "app/figure.h"
+#include "app/output_path.h"
 #include "app/progress.h"
 #include "app/signals.h"
 #include "app/sweep_animation.h"
@@ -77,6 +78,16 @@ std::pair<int, int> frameRange(const std::string& text, int frames) {
   }
 }
 
+// one picture into a PNG file (its directory created if needed)
+void writeStill(const viz::Frame& frame, int msaa, const std::string& path) {
+  render::Renderer renderer({frame.width, frame.height, msaa});
+  const image::Image image = renderer.draw(frame);
+  makeParentDirectories(path);
+  auto sink = output::makePngSink(path);
+  sink->write(image, 0);
+  sink->finish();
+}
+
 // a [figure] scene's still: plots and snapshots at the figure's size (--width rescales the dpi)
 void renderFigure(const scene::SceneDocument& doc, scene::SceneSpec spec, const RenderArgs& args) {
   scene::FigureSpec& fig = spec.figure;
@@ -84,11 +95,8 @@ void renderFigure(const scene::SceneDocument& doc, scene::SceneSpec spec, const 
   else if (args.height) fig.dpi = *args.height / fig.height_in;
   std::vector<FigureRow> rows;
   const viz::Frame frame = buildFigure(doc, args.sets, spec, args.data.empty() ? nullptr : &rows);
-  render::Renderer renderer({frame.width, frame.height, spec.render.msaa});
-  auto sink = output::makePngSink(args.output);
-  sink->write(renderer.draw(frame), 0);
+  writeStill(frame, spec.render.msaa, args.output);
   if (!args.data.empty()) writeFigureData(args.data, rows);
-  sink->finish();
 }
 
 void renderStill(const scene::SceneSpec& spec, const RenderArgs& args) {
@@ -96,11 +104,7 @@ void renderStill(const scene::SceneSpec& spec, const RenderArgs& args) {
   const double t = args.at.value_or(spec.render.at.value_or(spec.simulate.t_end));
   auto anim = makeAnimation(spec, tl, spec.render.width, spec.render.height);
   anim->prepare(std::max(t, tl.t_end));
-  const viz::Frame frame = anim->frameAt(t);
-  render::Renderer renderer({spec.render.width, spec.render.height, spec.render.msaa});
-  auto sink = output::makePngSink(args.output);
-  sink->write(renderer.draw(frame), 0);
-  sink->finish();
+  writeStill(anim->frameAt(t), spec.render.msaa, args.output);
 }
 
 struct Queued {
@@ -127,6 +131,7 @@ int renderFrames(const scene::SceneSpec& spec, const RenderArgs& args, OutputKin
     o.fps = static_cast<int>(std::lround(spec.render.fps));
     o.crf = spec.render.crf;
     o.preset = spec.render.preset;
+    makeParentDirectories(args.output);
     sink = output::makeMp4Sink(args.output, o);
   } else {
     const auto level = spec.render.png == "small" ? image::PngLevel::Small : image::PngLevel::Fast;
@@ -202,10 +207,7 @@ int renderSweep(const scene::SceneDocument& doc, const scene::SceneSpec& spec, c
   if (kind != OutputKind::Still)
     return renderFrames(spec, args, kind, sweep.frames(), [&](int i) { return sweep.frameAt(i); });
   // a still: the last frame, the whole curve beside the last value's run at t_end
-  render::Renderer renderer({spec.render.width, spec.render.height, spec.render.msaa});
-  auto sink = output::makePngSink(args.output);
-  sink->write(renderer.draw(sweep.frameAt(sweep.frames() - 1)), 0);
-  sink->finish();
+  writeStill(sweep.frameAt(sweep.frames() - 1), spec.render.msaa, args.output);
   return kOk;
 }
 
