@@ -1,10 +1,9 @@
-// The MP4 sink: RGBA frames -> libswscale (BT.709) -> libx264 -> MP4 muxer, on one encoder
+// The MP4 sink: RGBA frames -> yuv420p (BT.709) -> libx264 -> MP4 muxer, on one encoder
 // thread behind a bounded queue; the file is written beside the target and renamed at the end.
 #include "output/mp4_sink.h"
 
 extern "C" {
 #include <libavformat/avformat.h>
-#include <libswscale/swscale.h>
 }
 
 #include <atomic>
@@ -15,6 +14,7 @@ extern "C" {
 #include "image/atomic_file.h"
 #include "output/bounded_queue.h"
 #include "output/h264_encoder.h"
+#include "output/yuv_convert.h"
 
 namespace ambient::output {
 namespace {
@@ -35,7 +35,6 @@ struct Mp4Sink::Impl {
   detail::PacketPtr packet;
   AVFormatContext* format = nullptr;
   AVStream* stream = nullptr;
-  SwsContext* sws = nullptr;
   BoundedQueue<image::Image> queue;
   std::thread thread;
   std::atomic<bool> cancelled{false};
@@ -65,20 +64,7 @@ struct Mp4Sink::Impl {
     yuv = detail::allocYuvFrame(options.width, options.height);
     packet.reset(av_packet_alloc());
     if (!packet) throw EncodeError("out of memory allocating a packet");
-    openConverter();
     openMuxer();
-  }
-
-  void openConverter() {
-    // RGBA (full range) -> yuv420p with the BT.709 matrix at limited range, as tagged
-    sws =
-        sws_getContext(options.width, options.height, AV_PIX_FMT_RGBA, options.width,
-                       options.height, AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr, nullptr, nullptr);
-    if (sws == nullptr) throw EncodeError("cannot create the RGBA -> yuv420p converter");
-    const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
-    if (sws_setColorspaceDetails(sws, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16) < 0) {
-      throw EncodeError("libswscale rejected the BT.709 conversion");
-    }
   }
 
   void openMuxer() {
@@ -130,9 +116,8 @@ struct Mp4Sink::Impl {
     const auto t0 = Clock::now();
     int ret = av_frame_make_writable(yuv.get());
     if (ret < 0) throw EncodeError("cannot reuse the video frame: " + detail::avError(ret));
-    const uint8_t* src[1] = {frame.rgba.data()};
-    const int stride[1] = {frame.width * 4};
-    sws_scale(sws, src, stride, 0, frame.height, yuv->data, yuv->linesize);
+    rgbaToYuv420Bt709(frame.rgba.data(), frame.width, frame.height, yuv->data[0], yuv->linesize[0],
+                      yuv->data[1], yuv->linesize[1], yuv->data[2], yuv->linesize[2]);
     yuv->pts = stats.frames;  // frame n at n/fps; only this thread writes stats.frames
     {
       std::lock_guard lock(mutex);
@@ -178,8 +163,6 @@ struct Mp4Sink::Impl {
 
   // frees FFmpeg state and closes the file (idempotent)
   void release() {
-    if (sws != nullptr) sws_freeContext(sws);
-    sws = nullptr;
     if (format != nullptr) {
       if (format->pb != nullptr) avio_closep(&format->pb);
       avformat_free_context(format);

@@ -22,7 +22,7 @@ struct Mp4Options {
 // Wall time spent on the encoder thread, for `ambient bench`.
 struct Mp4Stats {
   long frames = 0;             // frames encoded
-  double convert_ms = 0.0;     // total RGBA -> yuv420p (libswscale)
+  double convert_ms = 0.0;     // total RGBA -> yuv420p (output/yuv_convert.h)
   double encode_ms = 0.0;      // total inside avcodec send/receive (x264 has its own threads too)
   double mux_ms = 0.0;         // total writing packets and the trailer (faststart rewrite)
   double write_wait_ms = 0.0;  // total time write() blocked on a full queue (producer stalls)

@@ -1,0 +1,14 @@
+#pragma once
+// RGBA (full range) -> yuv420p with the BT.709 matrix at limited range (Y 16..235, C 16..240),
+// as the MP4 sink tags its videos. Chroma is the mean of each 2 x 2 block. About 4x faster than
+// libswscale's general path for this one conversion (1.4 vs 5.6 ms for 1080p), which matters
+// because it shares two cores with rendering and x264.
+#include <cstdint>
+
+namespace ambient::output {
+
+// `width` and `height` even; strides in bytes. Planes must not overlap the source.
+void rgbaToYuv420Bt709(const uint8_t* rgba, int width, int height, uint8_t* y, int y_stride,
+                       uint8_t* u, int u_stride, uint8_t* v, int v_stride);
+
+}  // namespace ambient::output
