@@ -7,9 +7,9 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
-#include <filesystem>
 #include <string>
 
+#include "render/embedded_font.h"
 #include "render/renderer.h"
 
 namespace ambient::render {
@@ -21,15 +21,6 @@ constexpr float kFontSizes[] = {13, 18, 24, 32, 44, 64};
 // Latin-1, Greek, punctuation (dashes, primes), arrows, the common math operators
 constexpr ImWchar kGlyphRanges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2010, 0x2044,
                                     0x2190, 0x21FF, 0x2200, 0x22FF, 0};
-
-std::string findFont() {
-  namespace fs = std::filesystem;
-#ifdef AMBIENT_ASSET_DIR
-  if (fs::exists(AMBIENT_ASSET_DIR "/fonts/DejaVuSans.ttf")) return AMBIENT_ASSET_DIR "/fonts/DejaVuSans.ttf";
-#endif
-  const char* system = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
-  return fs::exists(system) ? system : "";
-}
 
 ImU32 toImColor(const viz::Color& c) {
   auto byte = [](float v) { return static_cast<int>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255)); };
@@ -47,15 +38,16 @@ TextLayer::TextLayer(int width, int height) : width_(width), height_(height) {
   io.IniFilename = nullptr;
   io.LogFilename = nullptr;
 
-  // fonts: every size from the same file, rasterized at the pixel sizes used; 2x horizontal
-  // oversampling only: more (3x2) made the atlas cost ~0.45 s per process, beyond a still's budget
-  const std::string path = findFont();
+  // fonts: every size from the embedded DejaVu Sans (the same glyphs on every machine),
+  // rasterized at the pixel sizes used without oversampling: 3x2 oversampling made the atlas
+  // cost ~0.45 s per process, beyond a still's budget
   for (float size : kFontSizes) {
     ImFontConfig cfg;
     cfg.OversampleH = 1;
     cfg.OversampleV = 1;
-    ImFont* font = nullptr;
-    if (!path.empty()) font = io.Fonts->AddFontFromFileTTF(path.c_str(), size, &cfg, kGlyphRanges);
+    cfg.FontDataOwnedByAtlas = false;  // the bytes live in the binary
+    ImFont* font = io.Fonts->AddFontFromMemoryTTF(const_cast<unsigned char*>(embeddedFontData()),
+                                                  embeddedFontSize(), size, &cfg, kGlyphRanges);
     if (!font) {
       cfg.SizePixels = size;
       font = io.Fonts->AddFontDefault(&cfg);
