@@ -3,27 +3,14 @@
 
 #include <cstdlib>
 
+#include "pixel_frame.h"
 #include "render/renderer.h"
 
 namespace ambient::render {
 namespace {
 
-constexpr int kW = 64, kH = 48;
-const viz::Color kWhite{1, 1, 1, 1};
-const viz::Color kRed{1, 0, 0, 1};
+using namespace pixel_test;
 
-// a frame with one panel mapping world units 1:1 onto pixels, y up from the bottom
-viz::Frame pixelFrame() {
-  viz::Frame f;
-  f.width = kW;
-  f.height = kH;
-  f.background = kWhite;
-  viz::Panel p;
-  p.viewport = {0, 0, kW, kH};
-  p.world = {0, kW, 0, kH};
-  f.panels.push_back(p);
-  return f;
-}
 
 bool is(const image::Image& img, int x, int y, int r, int g, int b) {
   const uint8_t* p = img.pixel(x, y);
@@ -31,11 +18,6 @@ bool is(const image::Image& img, int x, int y, int r, int g, int b) {
 }
 bool isWhite(const image::Image& img, int x, int y) { return is(img, x, y, 255, 255, 255); }
 bool isRed(const image::Image& img, int x, int y) { return is(img, x, y, 255, 0, 0); }
-
-Renderer& renderer() {
-  static Renderer r(RenderOptions{kW, kH, 0});
-  return r;
-}
 
 TEST(Geometry, ClearColourReadsBackExactly) {
   viz::Frame f = pixelFrame();

@@ -3,27 +3,14 @@
 
 #include <cmath>
 
+#include "pixel_frame.h"
 #include "render/renderer.h"
 
 namespace ambient::render {
 namespace {
 
-constexpr int kW = 64, kH = 48;
-const viz::Color kWhite{1, 1, 1, 1};
-const viz::Color kRed{1, 0, 0, 1};
+using namespace pixel_test;
 
-// one panel mapping world units 1:1 onto pixels, y up from the bottom
-viz::Frame pixelFrame() {
-  viz::Frame f;
-  f.width = kW;
-  f.height = kH;
-  f.background = kWhite;
-  viz::Panel p;
-  p.viewport = {0, 0, kW, kH};
-  p.world = {0, kW, 0, kH};
-  f.panels.push_back(p);
-  return f;
-}
 
 const uint8_t* px(const image::Image& img, int x, int y) { return img.pixel(x, y); }
 bool isWhite(const image::Image& img, int x, int y) {
@@ -33,11 +20,6 @@ bool isWhite(const image::Image& img, int x, int y) {
 bool isRed(const image::Image& img, int x, int y) {
   const uint8_t* p = px(img, x, y);
   return p[0] == 255 && p[1] == 0 && p[2] == 0;
-}
-
-Renderer& renderer() {
-  static Renderer r(RenderOptions{kW, kH, 0});
-  return r;
 }
 
 // a horizontal 4 px line centred on image row 23 (world y = 24.5)
