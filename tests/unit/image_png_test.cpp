@@ -1,5 +1,7 @@
 // PNG write/read: round trip, deterministic bytes, errors name the path and leave no temp file.
 #include <gtest/gtest.h>
+
+#include "temp_dir_test.h"
 #include <unistd.h>
 
 #include <filesystem>
@@ -21,19 +23,8 @@ using ambient::image::writePng;
 namespace {
 
 // a fresh directory per test, removed afterwards
-class PngTest : public ::testing::Test {
+class PngTest : public ambient::testing::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("ambient_png_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string file(const std::string& name) const { return (dir_ / name).string(); }
-  int entries() const { return static_cast<int>(std::distance(fs::directory_iterator(dir_), {})); }
-  fs::path dir_;
 };
 
 Image randomImage(int w, int h, unsigned seed, bool opaque) {

@@ -1,6 +1,8 @@
 // Bad scene files and bad --set options: each is a SceneError whose message names the file and
 // line:col of the key (or the --set option), the key, and a suggestion for a near miss.
 #include <gtest/gtest.h>
+
+#include "temp_dir_test.h"
 #include <unistd.h>
 
 #include <algorithm>
@@ -49,16 +51,8 @@ layers = ["platform", "beanie"]
 )";
 
 // a fresh directory per test; bad() writes kGood with one line replaced and loads it
-class SceneErrorsTest : public ::testing::Test {
+class SceneErrorsTest : public ambient::testing::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("ambient_scene_errors_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
 
   // the message of the SceneError that loading `text` throws ("" and a failure if none)
   std::string error(const std::string& text, const std::vector<std::string>& sets = {}) {
@@ -91,7 +85,6 @@ class SceneErrorsTest : public ::testing::Test {
     return path_ + ":" + std::to_string(line) + ":" + std::to_string(col) + ": ";
   }
 
-  fs::path dir_;
   std::string path_, text_;
 };
 

@@ -1,6 +1,8 @@
 // Scene loading: good files give the values written in them (defaults elsewhere), and --set
 // overrides replace numbers, strings, booleans, arrays and [[beanie]] entries by number.
 #include <gtest/gtest.h>
+
+#include "temp_dir_test.h"
 #include <unistd.h>
 
 #include <cmath>
@@ -20,22 +22,13 @@ using scene::SystemKind;
 namespace {
 
 // a fresh directory per test for the scene files it writes
-class SceneLoadTest : public ::testing::Test {
+class SceneLoadTest : public ambient::testing::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("ambient_scene_load_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   std::string write(const std::string& name, const std::string& text) const {
     const std::string path = (dir_ / name).string();
     std::ofstream(path) << text;
     return path;
   }
-  fs::path dir_;
 };
 
 const char* kTwoBeanies = R"(

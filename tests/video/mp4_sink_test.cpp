@@ -2,6 +2,8 @@
 // format, size, colour tags, frame count, faststart layout, and decoded pixels against the
 // source frames (PSNR). Never compares encoded bytes.
 #include <gtest/gtest.h>
+
+#include "temp_dir_test.h"
 #include <unistd.h>
 
 extern "C" {
@@ -55,18 +57,8 @@ Image sourceFrame(int k) {
   return im;
 }
 
-class Mp4SinkTest : public ::testing::Test {
+class Mp4SinkTest : public ambient::testing::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("ambient_mp4_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string file(const std::string& name) const { return (dir_ / name).string(); }
-  int entries() const { return static_cast<int>(std::distance(fs::directory_iterator(dir_), {})); }
 
   static Mp4Options options() {
     Mp4Options o;
@@ -79,7 +71,6 @@ class Mp4SinkTest : public ::testing::Test {
     sink->finish();
     EXPECT_EQ(sink->stats().frames, frames);
   }
-  fs::path dir_;
 };
 
 }  // namespace

@@ -1,6 +1,8 @@
 // PNG sinks: the parallel sequence (names, contents, no temp files, errors, abort) and the
 // single still.
 #include <gtest/gtest.h>
+
+#include "temp_dir_test.h"
 #include <unistd.h>
 
 #include <algorithm>
@@ -34,18 +36,7 @@ std::vector<std::string> namesIn(const fs::path& dir) {
   return names;
 }
 
-class PngSinkTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("ambient_pngseq_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
-};
+using PngSinkTest = ambient::testing::TempDirTest;
 
 }  // namespace
 
