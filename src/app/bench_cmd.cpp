@@ -5,6 +5,7 @@
 //   sweep   the 71-point frequency sweep at T = 400, rtol 1e-10
 //   vortex  velocity evaluation ns/N², the 50-ejection PD run, a 1080p frame with 60×34 arrows
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -16,6 +17,7 @@
 #include "app/commands.h"
 #include "app/errors.h"
 #include "output/mp4_sink.h"
+#include "output/x264_bench.h"
 #include "render/render_bench.h"
 #include "render/renderer.h"
 #include "scene/load_scene.h"
@@ -42,8 +44,9 @@ std::vector<std::string> sizeOverrides(const BenchArgs& a) {
           "render.fps=30", "render.preset=\"" + a.preset + "\"", "render.crf=" + std::to_string(a.crf)};
 }
 
-// per-stage costs measured one stage at a time, on this thread
-void benchStages(const BenchArgs& a, const scene::SceneSpec& spec) {
+// per-stage costs measured one stage at a time, on this thread; every rendered frame is also
+// kept (as yuv420p) for the x264-alone run
+void benchStages(const BenchArgs& a, const scene::SceneSpec& spec, output::X264Bench& alone) {
   const Timeline tl = Timeline::of(spec);
   const int n = std::min(a.frames, tl.frames);
   // simulate alone: the same sample grid the animation walks
@@ -70,6 +73,7 @@ void benchStages(const BenchArgs& a, const scene::SceneSpec& spec) {
     renderer.draw(frames[i], img);
     draw += renderer.lastDrawMs();
     read += renderer.lastReadbackMs();
+    alone.add(img);
     if (i % 10 == 0) images.push_back(img);
   }
   // encode (convert + x264) on the sink's thread
@@ -90,32 +94,53 @@ void benchStages(const BenchArgs& a, const scene::SceneSpec& spec) {
   std::printf("  draw       %7.2f ms/frame\n  read back  %7.2f ms/frame\n", draw / n, read / n);
 }
 
+// user + system CPU seconds of this process so far
+double cpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
 void benchRender(const BenchArgs& a) {
   const std::string scene = sceneFor(a);
   const scene::SceneSpec spec = scene::loadScene(scene, sizeOverrides(a));
+  const int frames = std::min(a.frames, Timeline::of(spec).frames);
   std::printf("render: %s, %d frames at %dx%d, 30 fps, preset %s, crf %d\n", scene.c_str(),
-              a.frames, a.width, a.height, a.preset.c_str(), a.crf);
-  benchStages(a, spec);
+              frames, a.width, a.height, a.preset.c_str(), a.crf);
+
+  // stages one at a time, then libx264 alone on the same frames (freed before the pipeline)
+  output::X264BenchResult x264;
+  {
+    output::X264Bench alone({spec.render.width, spec.render.height, 30, a.crf, a.preset});
+    benchStages(a, spec, alone);
+    x264 = alone.run();
+  }
+
   // end to end: the real pipeline (threads, queues, encoder) into a real file
   RenderArgs r;
   r.scene = scene;
   r.sets = sizeOverrides(a);
   r.output = (std::filesystem::temp_directory_path() / "ambient_bench.mp4").string();
-  r.frames = "0:" + std::to_string(std::min(a.frames, Timeline::of(spec).frames));
+  r.frames = "0:" + std::to_string(frames);
   r.quiet = true;
+  const double cpu0 = cpuSeconds();
   const auto t0 = Clock::now();
   runRender(r);
-  const double e2e_fps = a.frames / (msSince(t0) / 1000);
+  const double e2e_s = msSince(t0) / 1000;
+  const double e2e_cpu = 100 * (cpuSeconds() - cpu0) / e2e_s;
   std::filesystem::remove(r.output);
-  const double x264_fps = output::benchmarkX264(a.width, a.height, a.frames, 30, a.crf, a.preset);
+  const double e2e_fps = frames / e2e_s;
+
   // anti-aliasing: analytic (the default) against 4x MSAA on the renderer's synthetic frame
   std::printf("  anti-aliasing on a synthetic %dx%d frame (3000 segments, 2000 arrows):\n", a.width, a.height);
   std::printf("    analytic: ");
   render::benchmarkScene(a.width, a.height, 30, 0);
   std::printf("    4x MSAA:  ");
   render::benchmarkScene(a.width, a.height, 30, 4);
-  std::printf("  end to end %7.1f fps\n  x264 alone %7.1f fps  (end to end = %.0f %% of x264 alone)\n",
-              e2e_fps, x264_fps, 100 * e2e_fps / x264_fps);
+  std::printf("  end to end %7.1f fps  (CPU %.0f %%)\n", e2e_fps, e2e_cpu);
+  std::printf("  x264 alone %7.1f fps  (CPU %.0f %%, the same %ld frames, pre-converted)\n", x264.fps,
+              x264.cpu_percent, x264.frames);
+  std::printf("  end to end = %.0f %% of x264 alone\n", 100 * e2e_fps / x264.fps);
 }
 
 void benchStill(const BenchArgs& a) {

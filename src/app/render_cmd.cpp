@@ -155,10 +155,11 @@ int renderFrames(const scene::SceneSpec& spec, const RenderArgs& args, OutputKin
   Progress progress("rendering", last - first, args.quiet);
   int written = 0;
   try {
-    image::Image img;
     while (auto item = queue.pop()) {
+      // draw into a buffer the sink has finished with and hand it over without a copy
+      image::Image img = sink->spare();
       renderer.draw(item->frame, img);
-      sink->write(img, kind == OutputKind::Video ? item->index - first : item->index);
+      sink->submit(std::move(img), kind == OutputKind::Video ? item->index - first : item->index);
       progress.update(++written);
     }
   } catch (...) {

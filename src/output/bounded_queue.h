@@ -35,6 +35,8 @@ class BoundedQueue {
     return item;
   }
 
+  size_t capacity() const { return capacity_; }
+
   // No more pushes; consumers still drain what is queued.
   void close() {
     std::lock_guard lock(mutex_);

@@ -10,6 +10,7 @@ extern "C" {
 #include <chrono>
 #include <mutex>
 #include <thread>
+#include <vector>
 
 #include "image/atomic_file.h"
 #include "output/bounded_queue.h"
@@ -36,6 +37,7 @@ struct Mp4Sink::Impl {
   AVFormatContext* format = nullptr;
   AVStream* stream = nullptr;
   BoundedQueue<image::Image> queue;
+  std::vector<image::Image> spares;  // converted frames' buffers, for spare(); under `mutex`
   std::thread thread;
   std::atomic<bool> cancelled{false};
 
@@ -97,6 +99,7 @@ struct Mp4Sink::Impl {
       while (std::optional<image::Image> frame = queue.pop()) {
         if (cancelled) return;
         encode(*frame);
+        recycle(std::move(*frame));
       }
       if (cancelled) return;
       sendAndMux(nullptr);
@@ -152,6 +155,16 @@ struct Mp4Sink::Impl {
     stats.mux_ms += mux_ms;
   }
 
+  // a converted frame's pixels, kept for the producer's next frame (never more buffers than
+  // the queue can hold, plus the one being drawn)
+  void recycle(image::Image&& frame) {
+    std::lock_guard lock(mutex);
+    if (spares.size() < queue.capacity() + 1) spares.push_back(std::move(frame));
+  }
+
+  // the checks of write() and submit(), then the frame into the queue
+  void enqueue(image::Image&& frame, int index);
+
   std::string takeError() {
     std::lock_guard lock(mutex);
     return error;
@@ -201,29 +214,41 @@ Mp4Sink::~Mp4Sink() {
   if (!impl_->closed) impl_->stop();
 }
 
-void Mp4Sink::write(const image::Image& frame, int index) {
-  Impl& m = *impl_;
-  if (m.closed)
-    throw EncodeError(m.failure.empty() ? "'" + m.path + "' is already finished" : m.failure);
-  if (frame.width != m.options.width || frame.height != m.options.height) {
+void Mp4Sink::Impl::enqueue(image::Image&& frame, int index) {
+  if (closed) throw EncodeError(failure.empty() ? "'" + path + "' is already finished" : failure);
+  if (frame.width != options.width || frame.height != options.height) {
     throw EncodeError("frame " + std::to_string(index) + " is " + std::to_string(frame.width) +
                       "x" + std::to_string(frame.height) + ", the video is " +
-                      std::to_string(m.options.width) + "x" + std::to_string(m.options.height));
+                      std::to_string(options.width) + "x" + std::to_string(options.height));
   }
-  if (index <= m.last_index)
+  if (index <= last_index)
     throw EncodeError("frame index " + std::to_string(index) + " does not increase");
 
   // a failed encoder thread cancels the queue, so push returns false instead of blocking
   const auto t0 = Clock::now();
-  const bool queued = m.queue.push(frame);
+  const bool queued = queue.push(std::move(frame));
   {
-    std::lock_guard lock(m.mutex);
-    m.stats.write_wait_ms += msSince(t0);
+    std::lock_guard lock(mutex);
+    stats.write_wait_ms += msSince(t0);
   }
-  const std::string error = m.takeError();
-  if (!queued || !error.empty()) m.fail(error.empty() ? "'" + m.path + "' was aborted" : error);
-  m.last_index = index;
-  ++m.frames_queued;
+  const std::string why = takeError();
+  if (!queued || !why.empty()) fail(why.empty() ? "'" + path + "' was aborted" : why);
+  last_index = index;
+  ++frames_queued;
+}
+
+void Mp4Sink::write(const image::Image& frame, int index) {
+  impl_->enqueue(image::Image(frame), index);
+}
+
+void Mp4Sink::submit(image::Image&& frame, int index) { impl_->enqueue(std::move(frame), index); }
+
+image::Image Mp4Sink::spare() {
+  std::lock_guard lock(impl_->mutex);
+  if (impl_->spares.empty()) return {};
+  image::Image frame = std::move(impl_->spares.back());
+  impl_->spares.pop_back();
+  return frame;
 }
 
 void Mp4Sink::finish() {

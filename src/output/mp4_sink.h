@@ -44,6 +44,9 @@ class Mp4Sink : public FrameSink {
   // Queues a copy of `frame` (which must be width x height); blocks while the queue is full.
   // Frames are encoded in call order; `index` only has to increase.
   void write(const image::Image& frame, int index) override;
+  // write() without the copy; the buffer comes back through spare() once it is converted.
+  void submit(image::Image&& frame, int index) override;
+  image::Image spare() override;
   // Flushes the encoder, writes the trailer, renames to `path`. Throws EncodeError if no frame
   // was written or anything failed (the partial file is then removed). Later calls do nothing.
   void finish() override;
@@ -59,11 +62,5 @@ class Mp4Sink : public FrameSink {
 };
 
 std::unique_ptr<Mp4Sink> makeMp4Sink(const std::string& path, const Mp4Options& options);
-
-// Frames per second of libx264 alone (no conversion, no muxing) on pre-made yuv420p frames of
-// moving discs and lines on white, with the settings the MP4 sink uses. For `ambient bench`.
-// Throws EncodeError if the encoder cannot be opened.
-double benchmarkX264(int width, int height, int frames, int fps, int crf,
-                     const std::string& preset);
 
 }  // namespace ambient::output

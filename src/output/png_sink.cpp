@@ -67,10 +67,12 @@ class PngSequenceSink : public FrameSink {
 
   ~PngSequenceSink() override { abort(); }
 
-  void write(const image::Image& frame, int index) override {
+  void write(const image::Image& frame, int index) override { submit(image::Image(frame), index); }
+
+  void submit(image::Image&& frame, int index) override {
     rethrowError();
     if (done_) throw EncodeError("PNG sequence '" + directory_ + "' already finished");
-    if (!queue_.push(Job{frame, index})) rethrowError();
+    if (!queue_.push(Job{std::move(frame), index})) rethrowError();
   }
 
   void finish() override {

@@ -2,6 +2,7 @@
 #include "output/yuv_convert.h"
 
 #include <cstddef>
+#include <cstring>
 
 namespace ambient::output {
 namespace {
@@ -12,6 +13,40 @@ constexpr int kYr = 11966, kYg = 40255, kYb = 4064;
 constexpr int kUr = -6596, kUg = -22189, kUb = 28785;
 constexpr int kVr = 28785, kVg = -26145, kVb = -2640;
 
+// a pixel's four bytes as one little-endian word (R in the low byte): 32-bit lanes vectorize
+// far better than stride-4 byte loads
+[[gnu::always_inline]] inline uint32_t pixel(const uint8_t* p) {
+  uint32_t w;
+  std::memcpy(&w, p, 4);
+  return w;
+}
+
+// one row of luma; inlined into each clone of the converter below
+[[gnu::always_inline]] inline void lumaRow(const uint8_t* __restrict p, int width,
+                                           uint8_t* __restrict row) {
+  for (int i = 0; i < width; ++i) {
+    const uint32_t w = pixel(p + 4 * i);
+    const int r = w & 0xff, g = (w >> 8) & 0xff, b = (w >> 16) & 0xff;
+    row[i] = static_cast<uint8_t>((kYr * r + kYg * g + kYb * b + (16 << 16) + (1 << 15)) >> 16);
+  }
+}
+
+// one row of each chroma plane from the sum of each 2 x 2 block (hence 2 more bits of shift)
+[[gnu::always_inline]] inline void chromaRow(const uint8_t* __restrict p0, const uint8_t* __restrict p1,
+                                             int width, uint8_t* __restrict urow,
+                                             uint8_t* __restrict vrow) {
+  for (int i = 0; i < width / 2; ++i) {
+    const uint32_t a = pixel(p0 + 8 * i), b = pixel(p0 + 8 * i + 4);
+    const uint32_t c = pixel(p1 + 8 * i), d = pixel(p1 + 8 * i + 4);
+    // R and B sum in separate 16-bit halves of one word (4 x 255 fits), G alone
+    const uint32_t rb = (a & 0xff00ff) + (b & 0xff00ff) + (c & 0xff00ff) + (d & 0xff00ff);
+    const uint32_t g4 = ((a >> 8) & 0xff) + ((b >> 8) & 0xff) + ((c >> 8) & 0xff) + ((d >> 8) & 0xff);
+    const int r = static_cast<int>(rb & 0xffff), g = static_cast<int>(g4), bl = static_cast<int>(rb >> 16);
+    urow[i] = static_cast<uint8_t>((kUr * r + kUg * g + kUb * bl + (128 << 18) + (1 << 17)) >> 18);
+    vrow[i] = static_cast<uint8_t>((kVr * r + kVg * g + kVb * bl + (128 << 18) + (1 << 17)) >> 18);
+  }
+}
+
 }  // namespace
 
 // an AVX2 clone where the CPU has it (chosen at load time), plain x86-64 otherwise; O3 for the
@@ -20,28 +55,14 @@ __attribute__((target_clones("avx2", "default"), optimize("O3")))
 void rgbaToYuv420Bt709(const uint8_t* __restrict rgba, int width, int height, uint8_t* __restrict y,
                        int y_stride, uint8_t* __restrict u, int u_stride, uint8_t* __restrict v,
                        int v_stride) {
-  // luma, one row at a time
-  for (int j = 0; j < height; ++j) {
-    const uint8_t* p = rgba + static_cast<size_t>(j) * width * 4;
-    uint8_t* row = y + static_cast<size_t>(j) * y_stride;
-    for (int i = 0; i < width; ++i) {
-      const int r = p[4 * i], g = p[4 * i + 1], b = p[4 * i + 2];
-      row[i] = static_cast<uint8_t>((kYr * r + kYg * g + kYb * b + (16 << 16) + (1 << 15)) >> 16);
-    }
-  }
-  // chroma from the sum of each 2 x 2 block (hence the extra 2 bits of shift)
+  // one pair of rows at a time: its luma, then its chroma while the pair (15 KB at 1080p) is
+  // still in L1, so the 8 MB frame is read from memory once instead of twice
   for (int j = 0; j < height / 2; ++j) {
     const uint8_t* p0 = rgba + static_cast<size_t>(2 * j) * width * 4;
     const uint8_t* p1 = p0 + static_cast<size_t>(width) * 4;
-    uint8_t* urow = u + static_cast<size_t>(j) * u_stride;
-    uint8_t* vrow = v + static_cast<size_t>(j) * v_stride;
-    for (int i = 0; i < width / 2; ++i) {
-      const int r = p0[8 * i] + p0[8 * i + 4] + p1[8 * i] + p1[8 * i + 4];
-      const int g = p0[8 * i + 1] + p0[8 * i + 5] + p1[8 * i + 1] + p1[8 * i + 5];
-      const int b = p0[8 * i + 2] + p0[8 * i + 6] + p1[8 * i + 2] + p1[8 * i + 6];
-      urow[i] = static_cast<uint8_t>((kUr * r + kUg * g + kUb * b + (128 << 18) + (1 << 17)) >> 18);
-      vrow[i] = static_cast<uint8_t>((kVr * r + kVg * g + kVb * b + (128 << 18) + (1 << 17)) >> 18);
-    }
+    lumaRow(p0, width, y + static_cast<size_t>(2 * j) * y_stride);
+    lumaRow(p1, width, y + static_cast<size_t>(2 * j + 1) * y_stride);
+    chromaRow(p0, p1, width, u + static_cast<size_t>(j) * u_stride, v + static_cast<size_t>(j) * v_stride);
   }
 }
 

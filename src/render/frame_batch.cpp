@@ -52,13 +52,21 @@ void FrameBatch::build(const viz::Frame& frame) {
   rasters.clear();
   commands.clear();
   texts.clear();
-  height_ = frame.height;
-  stencil_ref_ = 0;
+  height_ = frame.height;  // stencil_ref_ carries over: see nextStencilRef
+
+  // an opaque first panel over the whole frame is the clear colour: a clear costs llvmpipe
+  // almost nothing, shading every pixel of a full-frame polygon costs milliseconds
+  clear_color = frame.background;
+  const viz::Panel* cleared = nullptr;
+  if (!frame.panels.empty() && coversFrame(frame.panels.front(), frame.width, frame.height)) {
+    cleared = &frame.panels.front();
+    clear_color = cleared->background;
+  }
 
   // items in order, panel by panel; text is collected for the pass after all geometry
   for (const viz::Panel& panel : frame.panels) {
     const PanelMap map(panel, frame.height);
-    addPanelBackground(panel);
+    if (&panel != cleared) addPanelBackground(panel);
     if (panel.clip) toScissor(panel.viewport, frame.height, scissor_);
     else scissor_[2] = scissor_[3] = -1;
     for (const viz::Item& item : panel.items) {
@@ -90,12 +98,22 @@ void FrameBatch::push(Pass pass, int first, int count, gl::Stencil stencil, int 
 }
 
 int FrameBatch::nextStencilRef() {
-  // 8 stencil bits: start over with a cleared buffer after 255 marks
+  // every mark gets a reference no pixel holds yet, so the buffer needs no clear per frame
+  // (a full-frame stencil clear costs llvmpipe about a millisecond at 1080p): references
+  // keep counting across frames, and after 255 of them the buffer is cleared and they start
+  // over. The first frame starts at 255, so its first mark clears whatever the buffer held.
   if (stencil_ref_ == 255) {
     commands.push_back(Command{Pass::kClearStencil});
     stencil_ref_ = 0;
   }
   return ++stencil_ref_;
+}
+
+bool FrameBatch::coversFrame(const viz::Panel& panel, int width, int height) const {
+  if (panel.background.a < 1) return false;
+  int box[4];
+  toScissor(panel.viewport, height, box);
+  return box[0] <= 0 && box[1] <= 0 && box[0] + box[2] >= width && box[1] + box[3] >= height;
 }
 
 void FrameBatch::addPanelBackground(const viz::Panel& panel) {

@@ -49,15 +49,19 @@ inline constexpr int kFillFloats = 6;      // position, colour
 
 class FrameBatch {
  public:
-  // Rebuilds everything from `frame`, reusing the arrays' storage.
+  // Rebuilds everything from `frame`, reusing the arrays' storage. The commands of every
+  // batch must be run, in order, on one GL context: stencil references continue from the
+  // previous batch (nextStencilRef).
   void build(const viz::Frame& frame);
 
   std::vector<float> capsules, discs, arrows, fills;
   std::vector<RasterItem> rasters;
   std::vector<Command> commands;
   std::vector<PlacedText> texts;
+  viz::Color clear_color;                  // what the frame starts as (straight sRGB)
 
  private:
+  bool coversFrame(const viz::Panel& panel, int width, int height) const;
   void addPanelBackground(const viz::Panel& panel);
   void addPolyline(const viz::Polyline& line, const PanelMap& map);
   void addPolygon(const viz::Polygon& poly, const PanelMap& map);
@@ -72,7 +76,7 @@ class FrameBatch {
 
   int height_ = 0;
   int scissor_[4] = {0, 0, -1, -1};
-  int stencil_ref_ = 0;
+  int stencil_ref_ = 255;                  // last stencil reference used, 1..255
   std::vector<viz::Vec2> scratch_;
 };
 

@@ -141,14 +141,16 @@ void setDefaultState() {
 void clear(float r, float g, float b, float a) {
   glDisable(GL_SCISSOR_TEST);
   glClearColor(r, g, b, a);
-  glClearStencil(0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  glClear(GL_COLOR_BUFFER_BIT);
 }
 
 void clearStencil() {
+  // depth goes too: a whole depth-stencil clear is a memset in llvmpipe, a stencil-only
+  // clear of a packed Z24S8 buffer a slower read-modify-write (depth is never used)
   glDisable(GL_SCISSOR_TEST);
   glClearStencil(0);
-  glClear(GL_STENCIL_BUFFER_BIT);
+  glClearDepth(1.0);
+  glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
 }
 
 void scissor(int x, int y, int w, int h) {

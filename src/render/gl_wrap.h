@@ -90,8 +90,9 @@ enum class Stencil {
 
 // pipeline state shared by every draw: premultiplied-alpha "over" blending, no depth
 void setDefaultState();
+// the colour buffer only: stencil marks are managed by FrameBatch::nextStencilRef
 void clear(float r, float g, float b, float a);
-void clearStencil();
+void clearStencil();  // depth and stencil, whole buffer
 // scissor in GL pixels (bottom-left origin); w < 0 disables it
 void scissor(int x, int y, int w, int h);
 void stencil(Stencil mode, int ref);

@@ -147,9 +147,9 @@ void Renderer::draw(const viz::Frame& frame, image::Image& out) {
   const auto t0 = Clock::now();
   m.context.makeCurrent();
   gl::setDefaultState();
-  const viz::Color& bg = frame.background;
-  gl::clear(bg.r * bg.a, bg.g * bg.a, bg.b * bg.a, bg.a);
   m.batch.build(frame);
+  const viz::Color& bg = m.batch.clear_color;
+  gl::clear(bg.r * bg.a, bg.g * bg.a, bg.b * bg.a, bg.a);
   m.upload();
   for (const Command& c : m.batch.commands) m.run(c);
   gl::stencil(gl::Stencil::kOff, 0);

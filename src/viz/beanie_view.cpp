@@ -88,6 +88,15 @@ WorldRect BeanieView::camera(const BeanieSample& s) const {
   return fitRect(e, aspect, 0.04, min_span);
 }
 
+namespace {
+// whether `outer` contains `inner` with room to spare for the anti-aliased edge
+bool covers(const WorldRect& outer, const WorldRect& inner) {
+  const double pad = 0.01 * std::max(inner.xmax - inner.xmin, inner.ymax - inner.ymin);
+  return outer.xmin <= inner.xmin - pad && outer.xmax >= inner.xmax + pad &&
+         outer.ymin <= inner.ymin - pad && outer.ymax >= inner.ymax + pad;
+}
+}  // namespace
+
 void BeanieView::drawPlatform(Panel& p, const BeanieSample& s) const {
   // the plate covers every place the beanies visit on it, plus a margin, and moves with x_p
   const Eigen::Vector2d o = platformOffset(s.platform);
@@ -101,7 +110,13 @@ void BeanieView::drawPlatform(Panel& p, const BeanieSample& s) const {
   rect.points = {{float(plate.xmin), float(plate.ymin)}, {float(plate.xmax), float(plate.ymin)},
                  {float(plate.xmax), float(plate.ymax)}, {float(plate.xmin), float(plate.ymax)}};
   rect.fill = fill;
-  p.items.emplace_back(rect);
+  // a plate that covers the whole view is the view's background: the renderer clears to it
+  // instead of shading every pixel of a polygon (the same pixels, a fraction of the work)
+  if (covers(plate, p.world)) {
+    p.background = fill;
+  } else {
+    p.items.emplace_back(rect);
+  }
   // a grid fixed to the plate: its motion is the platform's recoil
   const double span = p.world.ymax - p.world.ymin;
   const double step = niceStep(span, 10);

@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "pixel_frame.h"
+#include "render/frame_batch.h"
 #include "render/renderer.h"
 
 namespace ambient::render {
@@ -131,6 +132,26 @@ TEST(Geometry, PanelMapsWorldAndFillsBackground) {
   EXPECT_TRUE(is(img, 31, 47, 0, 0, 255));
   EXPECT_TRUE(isWhite(img, 32, 36));
   EXPECT_TRUE(isWhite(img, 16, 23));
+}
+
+TEST(Geometry, FullFramePanelBackgroundIsTheClearColour) {
+  // an opaque first panel over the whole frame replaces the frame's background (FrameBatch
+  // turns it into the clear colour, no fill); a later panel's background is still drawn
+  viz::Frame f = pixelFrame();
+  f.panels[0].background = {0, 0, 1, 1};
+  viz::Panel inset;
+  inset.viewport = {40, 0, 24, 16};
+  inset.world = {0, 1, 0, 1};
+  inset.background = {0, 1, 0, 1};
+  f.panels.push_back(inset);
+  FrameBatch batch;
+  batch.build(f);
+  EXPECT_EQ(batch.clear_color.b, 1.0f);
+  EXPECT_EQ(batch.fills.size(), 6u * kFillFloats);  // the inset's two triangles only
+  image::Image img = renderer().draw(f);
+  EXPECT_TRUE(is(img, 0, 0, 0, 0, 255));
+  EXPECT_TRUE(is(img, 39, 47, 0, 0, 255));
+  EXPECT_TRUE(is(img, 50, 8, 0, 255, 0));
 }
 
 TEST(Geometry, UnclippedPanelDrawsOutsideItsViewport) {

@@ -203,6 +203,27 @@ TEST(Strokes, SameFrameGivesIdenticalBytes) {
   EXPECT_EQ(a.rgba, c.rgba);
 }
 
+TEST(Strokes, StencilMarksCarryOverFramesWithoutChangingPixels) {
+  // stencil references continue from frame to frame (no per-frame stencil clear) and start
+  // over, with a clear, after 255. Exactly 255 marks a frame is the hard case: each frame
+  // reuses the previous frame's references at the same places, so a wrap without its clear
+  // would leave the strokes undrawn. Every image must equal a fresh renderer's.
+  viz::Frame f = pixelFrame();
+  for (int k = 0; k < 255; ++k) {
+    const float x = 2 + (k % 17) * 3.5f, y = 2 + (k / 17) * 3.0f;
+    viz::Polyline l;
+    l.points = {{x, y}, {x + 5, y + 3}, {x + 1, y + 4}};  // a join: blended once, not twice
+    l.color = {0, 0, 1, 0.3f};
+    l.width_px = 2;
+    f.panels[0].items.push_back(l);
+  }
+  Renderer fresh(RenderOptions{kW, kH, 0});
+  const image::Image want = fresh.draw(f);
+  Renderer reused(RenderOptions{kW, kH, 0});
+  for (int frame = 0; frame < 4; ++frame)
+    ASSERT_EQ(reused.draw(f).rgba, want.rgba) << "frame " << frame;
+}
+
 TEST(Strokes, MultisampledSquareIsExactInsideAndOutside) {
   Renderer msaa(RenderOptions{kW, kH, 4});
   viz::Frame f = pixelFrame();

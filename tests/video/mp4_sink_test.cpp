@@ -22,6 +22,7 @@ extern "C" {
 
 #include "image/compare.h"
 #include "output/mp4_sink.h"
+#include "output/x264_bench.h"
 #include "video_decode.h"
 
 namespace fs = std::filesystem;
@@ -123,6 +124,31 @@ TEST_F(Mp4SinkTest, DecodedFramesMatchSource) {
   }
 }
 
+TEST_F(Mp4SinkTest, SubmittedFramesAreEncodedAndTheirBuffersComeBack) {
+  // submit() hands the pixels over without a copy; spare() returns buffers the encoder has
+  // converted, so a render of any length reuses a handful of images
+  auto sink = ambient::output::makeMp4Sink(file("moved.mp4"), options());
+  EXPECT_TRUE(sink->spare().rgba.empty());  // nothing converted yet
+  int reused = 0;
+  for (int k = 0; k < 30; ++k) {
+    Image img = sink->spare();
+    if (!img.rgba.empty()) {
+      ++reused;
+      EXPECT_EQ(img.width, kW);
+      EXPECT_EQ(img.height, kH);
+    }
+    img = sourceFrame(k);
+    sink->submit(std::move(img), k);
+  }
+  sink->finish();
+  EXPECT_GT(reused, 0);
+  EXPECT_THROW(sink->submit(sourceFrame(0), 30), EncodeError);  // finished
+  const Decoded d = decodeVideo(file("moved.mp4"));
+  ASSERT_EQ(d.frames.size(), 30u);
+  for (int k : {0, 17, 29})
+    EXPECT_GT(compareImages(sourceFrame(k), d.frames[k]).psnr, 35.0) << "frame " << k;
+}
+
 TEST_F(Mp4SinkTest, FinishingEarlyGivesShorterValidVideo) {
   // as after Ctrl-C: the producer stops and the sink is finished after 12 frames
   encode(file("short.mp4"), 12);
@@ -200,9 +226,18 @@ TEST_F(Mp4SinkTest, DirectoryRemovedDuringEncodingSurfacesAsEncodeError) {
   EXPECT_EQ(entries(), 0);
 }
 
-TEST_F(Mp4SinkTest, X264BenchmarkRuns) {
-  const double fps = ambient::output::benchmarkX264(kW, kH, 10, 30, 20, "veryfast");
-  EXPECT_GT(fps, 0.0);
-  EXPECT_TRUE(std::isfinite(fps));
-  EXPECT_THROW(ambient::output::benchmarkX264(kW + 1, kH, 10, 30, 20, "veryfast"), EncodeError);
+TEST_F(Mp4SinkTest, X264BenchmarkEncodesEveryAddedFrame) {
+  // the benchmark's contract: one packet per added frame, a rate, and clear refusals
+  ambient::output::X264Bench bench({kW, kH, 30, 20, "veryfast"});
+  EXPECT_THROW(bench.run(), EncodeError);  // nothing added yet
+  for (int k = 0; k < 10; ++k) bench.add(sourceFrame(k));
+  const ambient::output::X264BenchResult r = bench.run();
+  EXPECT_EQ(r.frames, 10);
+  EXPECT_GT(r.fps, 0.0);
+  EXPECT_TRUE(std::isfinite(r.fps));
+  EXPECT_GE(r.cpu_percent, 0.0);
+  EXPECT_THROW(bench.add(ambient::image::Image(kW + 2, kH)), EncodeError);  // wrong size
+  ambient::output::X264Bench odd({kW + 1, kH, 30, 20, "veryfast"});
+  odd.add(ambient::image::Image(kW + 1, kH));
+  EXPECT_THROW(odd.run(), EncodeError);  // x264 needs even sizes
 }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "output/yuv_convert.h"
@@ -66,4 +67,30 @@ TEST(YuvConvert, ChromaIsTheMeanOfEach2x2Block) {
   EXPECT_EQ(u[1], 240);
   EXPECT_LT(u[0], 128);
   EXPECT_LT(v[1], 128);
+}
+
+TEST(YuvConvert, WideRandomImagesMatchTheDefinition) {
+  // random pixels at widths that exercise the vectorized loops and their scalar tails; luma
+  // per pixel and chroma per 2 x 2 block (the mean of its four colours) within 1 of BT.709
+  std::mt19937 rng(7);
+  for (const int w : {2, 6, 30, 70, 1920}) {
+    const int h = 4;
+    std::vector<uint8_t> rgba(static_cast<size_t>(w) * h * 4);
+    for (uint8_t& c : rgba) c = static_cast<uint8_t>(rng());
+    std::vector<uint8_t> y(w * h), u(w * h / 4), v(w * h / 4);
+    ambient::output::rgbaToYuv420Bt709(rgba.data(), w, h, y.data(), w, u.data(), w / 2, v.data(), w / 2);
+    auto at = [&](int i, int j, int c) { return rgba[(static_cast<size_t>(j) * w + i) * 4 + c] / 255.0; };
+    for (int j = 0; j < h; ++j)
+      for (int i = 0; i < w; ++i)
+        ASSERT_NEAR(y[j * w + i], reference(at(i, j, 0), at(i, j, 1), at(i, j, 2)).y, 1) << w << ":" << i << "," << j;
+    for (int j = 0; j < h / 2; ++j)
+      for (int i = 0; i < w / 2; ++i) {
+        double m[3];
+        for (int c = 0; c < 3; ++c)
+          m[c] = (at(2 * i, 2 * j, c) + at(2 * i + 1, 2 * j, c) + at(2 * i, 2 * j + 1, c) + at(2 * i + 1, 2 * j + 1, c)) / 4;
+        const Yuv want = reference(m[0], m[1], m[2]);
+        ASSERT_NEAR(u[j * (w / 2) + i], want.u, 1) << w << ":" << i << "," << j;
+        ASSERT_NEAR(v[j * (w / 2) + i], want.v, 1) << w << ":" << i << "," << j;
+      }
+  }
 }
