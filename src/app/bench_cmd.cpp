@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <thread>
 
 #include "app/animation.h"
 #include "app/commands.h"
@@ -64,7 +65,7 @@ void benchStages(const BenchArgs& a, const scene::SceneSpec& spec, output::X264B
   for (int i = 0; i < n; ++i) frames.push_back(anim->frameAt(tl.frameTime(i)));
   const double build_ms = msSince(t0) / n - sim_ms;
   // draw and read back
-  setenv("LP_NUM_THREADS", "1", 0);
+  setenv("LP_NUM_THREADS", "0", 0);  // as a video render: rasterize on this thread
   render::Renderer renderer({spec.render.width, spec.render.height, spec.render.msaa});
   image::Image img;
   double draw = 0, read = 0;
@@ -101,35 +102,63 @@ double cpuSeconds() {
   return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
-void benchRender(const BenchArgs& a) {
-  const std::string scene = sceneFor(a);
-  const scene::SceneSpec spec = scene::loadScene(scene, sizeOverrides(a));
-  const int frames = std::min(a.frames, Timeline::of(spec).frames);
-  std::printf("render: %s, %d frames at %dx%d, 30 fps, preset %s, crf %d\n", scene.c_str(),
-              frames, a.width, a.height, a.preset.c_str(), a.crf);
+struct TimedRun {
+  double seconds = 0;      // wall, the whole runRender call
+  double cpu_percent = 0;  // process CPU over that time (200 = two cores)
+};
 
-  // stages one at a time, then libx264 alone on the same frames (freed before the pipeline)
-  output::X264BenchResult x264;
-  {
-    output::X264Bench alone({spec.render.width, spec.render.height, 30, a.crf, a.preset});
-    benchStages(a, spec, alone);
-    x264 = alone.run();
-  }
-
-  // end to end: the real pipeline (threads, queues, encoder) into a real file
+// one `ambient render` of the first `frames` frames into a temporary MP4, on a thread of its
+// own: a video render lowers its thread's priority for good, and the next run's x264 threads
+// must not inherit that
+TimedRun timeRender(const BenchArgs& a, int frames) {
   RenderArgs r;
-  r.scene = scene;
+  r.scene = sceneFor(a);
   r.sets = sizeOverrides(a);
   r.output = (std::filesystem::temp_directory_path() / "ambient_bench.mp4").string();
   r.frames = "0:" + std::to_string(frames);
   r.quiet = true;
-  const double cpu0 = cpuSeconds();
-  const auto t0 = Clock::now();
-  runRender(r);
-  const double e2e_s = msSince(t0) / 1000;
-  const double e2e_cpu = 100 * (cpuSeconds() - cpu0) / e2e_s;
+  TimedRun run;
+  std::exception_ptr error;
+  std::thread worker([&] {
+    try {
+      const double cpu0 = cpuSeconds();
+      const auto t0 = Clock::now();
+      runRender(r);
+      run.seconds = msSince(t0) / 1000;
+      run.cpu_percent = 100 * (cpuSeconds() - cpu0) / run.seconds;
+    } catch (...) {
+      error = std::current_exception();
+    }
+  });
+  worker.join();
   std::filesystem::remove(r.output);
-  const double e2e_fps = frames / e2e_s;
+  if (error) std::rethrow_exception(error);
+  return run;
+}
+
+void benchRender(const BenchArgs& a) {
+  const std::string scene = sceneFor(a);
+  const scene::SceneSpec spec = scene::loadScene(scene, sizeOverrides(a));
+  const int frames = std::min(a.frames, Timeline::of(spec).frames);
+  std::printf("render: %s, %d frames at %dx%d, 30 fps, preset %s, crf %d, best of %d\n",
+              scene.c_str(), frames, a.width, a.height, a.preset.c_str(), a.crf, a.repeat);
+
+  // stages one at a time; every frame is kept for libx264 alone
+  output::X264Bench alone({spec.render.width, spec.render.height, 30, a.crf, a.preset});
+  benchStages(a, spec, alone);
+
+  // the real pipeline (threads, queues, encoder, file) against x264 alone, interleaved and
+  // repeated: this machine's speed drifts by 10 % from minute to minute
+  output::X264BenchResult x264;
+  TimedRun e2e{1e30, 0}, startup{1e30, 0};
+  for (int rep = 0; rep < a.repeat; ++rep) {
+    const output::X264BenchResult x = alone.run();
+    if (x.fps > x264.fps) x264 = x;
+    const TimedRun run = timeRender(a, frames);
+    if (run.seconds < e2e.seconds) e2e = run;
+    const TimedRun one = timeRender(a, 1);
+    if (one.seconds < startup.seconds) startup = one;
+  }
 
   // anti-aliasing: analytic (the default) against 4x MSAA on the renderer's synthetic frame
   std::printf("  anti-aliasing on a synthetic %dx%d frame (3000 segments, 2000 arrows):\n", a.width, a.height);
@@ -137,10 +166,19 @@ void benchRender(const BenchArgs& a) {
   render::benchmarkScene(a.width, a.height, 30, 0);
   std::printf("    4x MSAA:  ");
   render::benchmarkScene(a.width, a.height, 30, 4);
-  std::printf("  end to end %7.1f fps  (CPU %.0f %%)\n", e2e_fps, e2e_cpu);
-  std::printf("  x264 alone %7.1f fps  (CPU %.0f %%, the same %ld frames, pre-converted)\n", x264.fps,
-              x264.cpu_percent, x264.frames);
-  std::printf("  end to end = %.0f %% of x264 alone\n", 100 * e2e_fps / x264.fps);
+
+  // the whole render, and the rate once running (a one-frame render is the start-up cost:
+  // scene, simulation for the camera, GL context, shaders, fonts, opening x264, the file)
+  const double e2e_fps = frames / e2e.seconds;
+  const double steady_fps = frames > 1 ? (frames - 1) / (e2e.seconds - startup.seconds) : e2e_fps;
+  std::printf("  end to end   %7.1f fps  (%d frames in %.2f s, CPU %.0f %%)\n", e2e_fps, frames,
+              e2e.seconds, e2e.cpu_percent);
+  std::printf("    start-up   %7.2f s    (a one-frame render)\n", startup.seconds);
+  std::printf("    running    %7.1f fps  (after the first frame)\n", steady_fps);
+  std::printf("  x264 alone   %7.1f fps  (CPU %.0f %%, the same %ld frames, pre-converted, encoder opened"
+              " outside the timing)\n", x264.fps, x264.cpu_percent, x264.frames);
+  std::printf("  end to end = %.0f %% of x264 alone; running = %.0f %%\n", 100 * e2e_fps / x264.fps,
+              100 * steady_fps / x264.fps);
 }
 
 void benchStill(const BenchArgs& a) {
@@ -195,7 +233,7 @@ void benchVortex() {
   }
   const sim::VortexState s(spec.vortex.body, {0, 0}, 0, {0.1, 0}, x, y, k);
   viz::VortexView view(spec, 1920, 1080);
-  setenv("LP_NUM_THREADS", "1", 0);
+  setenv("LP_NUM_THREADS", "0", 0);  // as a video render: rasterize on this thread
   render::Renderer renderer({1920, 1080, 0});
   image::Image img;
   double build = 0, draw = 0;

@@ -55,6 +55,7 @@ struct BenchArgs {
   std::string scene;               // default: the default scene
   std::string preset = "veryfast";
   int crf = 20;
+  int repeat = 3;                  // render benchmark: runs of each kind, best kept
 };
 int runBench(const BenchArgs& args);
 

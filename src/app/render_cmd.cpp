@@ -8,6 +8,8 @@
 #include <exception>
 #include <functional>
 #include <thread>
+#include <sys/resource.h>
+#include <unistd.h>
 
 #include "app/animation.h"
 #include "app/commands.h"
@@ -107,6 +109,10 @@ void renderStill(const scene::SceneSpec& spec, const RenderArgs& args) {
   writeStill(anim->frameAt(t), spec.render.msaa, args.output);
 }
 
+// a lower scheduling priority (nice +5) for the calling thread only, for the rest of its life
+// (without privileges it cannot be raised again); best effort
+void yieldToEncoder() { setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 5); }
+
 struct Queued {
   int index;
   viz::Frame frame;
@@ -119,8 +125,9 @@ int renderFrames(const scene::SceneSpec& spec, const RenderArgs& args, OutputKin
   const auto [first, last] = frameRange(args.frames, total);
   const int w = spec.render.width, h = spec.render.height;
 
-  // while x264 has both cores, one llvmpipe thread draws fastest (unless the user chose)
-  if (kind == OutputKind::Video && spec.render.msaa == 0) setenv("LP_NUM_THREADS", "1", 0);
+  // while x264 keeps both cores busy, llvmpipe rasterizing on this thread (no rasterizer
+  // threads to hand work to) costs the least CPU; a user's LP_NUM_THREADS still wins
+  if (kind == OutputKind::Video && spec.render.msaa == 0) setenv("LP_NUM_THREADS", "0", 0);
   render::Renderer renderer({w, h, spec.render.msaa});
 
   std::unique_ptr<output::FrameSink> sink;
@@ -138,11 +145,17 @@ int renderFrames(const scene::SceneSpec& spec, const RenderArgs& args, OutputKin
     sink = output::makePngSequenceSink(args.output, level, 2);
   }
 
+  // the encoder thread's libx264 calls are the video's serial path (x264's lookahead runs
+  // there); drawing and simulating have slack, so they yield the cores to it when contended.
+  // x264 started its threads in the sink's constructor, so they keep the normal priority
+  if (kind == OutputKind::Video) yieldToEncoder();
+
   // the simulation thread: frames in order into a bounded queue, stopping on a signal
   output::BoundedQueue<Queued> queue(4);
   std::exception_ptr sim_error;
   std::thread producer([&] {
     try {
+      if (kind == OutputKind::Video) yieldToEncoder();
       for (int i = first; i < last && !stopRequested(); ++i)
         if (!queue.push({i, frameAt(i)})) break;
     } catch (...) {

@@ -1,5 +1,7 @@
-// The MP4 sink: RGBA frames -> yuv420p (BT.709) -> libx264 -> MP4 muxer, on one encoder
-// thread behind a bounded queue; the file is written beside the target and renamed at the end.
+// The MP4 sink: RGBA frames -> yuv420p (BT.709) on the caller's thread, then a bounded queue,
+// then libx264 -> MP4 muxer on the encoder thread; the file is written beside the target and
+// renamed at the end. Converting before the queue keeps the encoder thread, which is x264's
+// serial path (its lookahead runs there), doing nothing but encoding.
 #include "output/mp4_sink.h"
 
 extern "C" {
@@ -32,12 +34,12 @@ struct Mp4Sink::Impl {
   std::string path;
   image::TempFile temp;  // ".<name>.tmp-<pid>-<n>.mp4": the extension keeps tools happy
   detail::CodecContextPtr codec;
-  detail::FramePtr yuv;
   detail::PacketPtr packet;
   AVFormatContext* format = nullptr;
   AVStream* stream = nullptr;
-  BoundedQueue<image::Image> queue;
-  std::vector<image::Image> spares;  // converted frames' buffers, for spare(); under `mutex`
+  BoundedQueue<detail::FramePtr> queue;   // converted frames, oldest first
+  std::vector<detail::FramePtr> free_yuv;  // encoded frames' buffers for reuse; under `mutex`
+  image::Image spare;                      // the last submitted image, for spare()
   std::thread thread;
   std::atomic<bool> cancelled{false};
 
@@ -60,10 +62,9 @@ struct Mp4Sink::Impl {
 
   ~Impl() { release(); }
 
-  // encoder, converter and muxer, all opened before the thread starts so errors surface here
+  // encoder and muxer, both opened before the thread starts so errors surface here
   void open() {
     codec = detail::openH264Encoder(options, true);
-    yuv = detail::allocYuvFrame(options.width, options.height);
     packet.reset(av_packet_alloc());
     if (!packet) throw EncodeError("out of memory allocating a packet");
     openMuxer();
@@ -96,9 +97,9 @@ struct Mp4Sink::Impl {
   // the encoder thread: convert, encode, mux until the queue closes; then flush and trailer
   void run() {
     try {
-      while (std::optional<image::Image> frame = queue.pop()) {
+      while (std::optional<detail::FramePtr> frame = queue.pop()) {
         if (cancelled) return;
-        encode(*frame);
+        encode(frame->get());
         recycle(std::move(*frame));
       }
       if (cancelled) return;
@@ -115,20 +116,33 @@ struct Mp4Sink::Impl {
     }
   }
 
-  void encode(const image::Image& frame) {
+  void encode(AVFrame* yuv) {
+    yuv->pts = stats.frames;  // frame n at n/fps; only this thread writes stats.frames
+    sendAndMux(yuv);
+    std::lock_guard lock(mutex);
+    ++stats.frames;
+  }
+
+  // producer side: `frame` as yuv420p in a recycled (or, while the queue fills, new) buffer
+  detail::FramePtr convert(const image::Image& frame) {
     const auto t0 = Clock::now();
-    int ret = av_frame_make_writable(yuv.get());
+    detail::FramePtr yuv;
+    {
+      std::lock_guard lock(mutex);
+      if (!free_yuv.empty()) {
+        yuv = std::move(free_yuv.back());
+        free_yuv.pop_back();
+      }
+    }
+    if (!yuv) yuv = detail::allocYuvFrame(options.width, options.height);
+    // libavcodec may still hold a reference: then this gives the frame fresh buffers
+    const int ret = av_frame_make_writable(yuv.get());
     if (ret < 0) throw EncodeError("cannot reuse the video frame: " + detail::avError(ret));
     rgbaToYuv420Bt709(frame.rgba.data(), frame.width, frame.height, yuv->data[0], yuv->linesize[0],
                       yuv->data[1], yuv->linesize[1], yuv->data[2], yuv->linesize[2]);
-    yuv->pts = stats.frames;  // frame n at n/fps; only this thread writes stats.frames
-    {
-      std::lock_guard lock(mutex);
-      stats.convert_ms += msSince(t0);
-    }
-    sendAndMux(yuv.get());
     std::lock_guard lock(mutex);
-    ++stats.frames;
+    stats.convert_ms += msSince(t0);
+    return yuv;
   }
 
   // one frame (or nullptr to flush) into x264, every packet it returns into the muxer
@@ -155,15 +169,15 @@ struct Mp4Sink::Impl {
     stats.mux_ms += mux_ms;
   }
 
-  // a converted frame's pixels, kept for the producer's next frame (never more buffers than
-  // the queue can hold, plus the one being drawn)
-  void recycle(image::Image&& frame) {
+  // an encoded frame's buffers, kept for the next conversion (never more than the queue holds
+  // plus the one being converted)
+  void recycle(detail::FramePtr&& yuv) {
     std::lock_guard lock(mutex);
-    if (spares.size() < queue.capacity() + 1) spares.push_back(std::move(frame));
+    if (free_yuv.size() < queue.capacity() + 1) free_yuv.push_back(std::move(yuv));
   }
 
-  // the checks of write() and submit(), then the frame into the queue
-  void enqueue(image::Image&& frame, int index);
+  // the checks of write() and submit(), the conversion, then the frame into the queue
+  void enqueue(const image::Image& frame, int index);
 
   std::string takeError() {
     std::lock_guard lock(mutex);
@@ -182,7 +196,6 @@ struct Mp4Sink::Impl {
       format = nullptr;
     }
     codec.reset();
-    yuv.reset();
     packet.reset();
   }
 
@@ -214,7 +227,7 @@ Mp4Sink::~Mp4Sink() {
   if (!impl_->closed) impl_->stop();
 }
 
-void Mp4Sink::Impl::enqueue(image::Image&& frame, int index) {
+void Mp4Sink::Impl::enqueue(const image::Image& frame, int index) {
   if (closed) throw EncodeError(failure.empty() ? "'" + path + "' is already finished" : failure);
   if (frame.width != options.width || frame.height != options.height) {
     throw EncodeError("frame " + std::to_string(index) + " is " + std::to_string(frame.width) +
@@ -224,9 +237,16 @@ void Mp4Sink::Impl::enqueue(image::Image&& frame, int index) {
   if (index <= last_index)
     throw EncodeError("frame index " + std::to_string(index) + " does not increase");
 
+  detail::FramePtr yuv;
+  try {
+    yuv = convert(frame);
+  } catch (const EncodeError& e) {
+    fail(e.what());
+  }
+
   // a failed encoder thread cancels the queue, so push returns false instead of blocking
   const auto t0 = Clock::now();
-  const bool queued = queue.push(std::move(frame));
+  const bool queued = queue.push(std::move(yuv));
   {
     std::lock_guard lock(mutex);
     stats.write_wait_ms += msSince(t0);
@@ -237,19 +257,15 @@ void Mp4Sink::Impl::enqueue(image::Image&& frame, int index) {
   ++frames_queued;
 }
 
-void Mp4Sink::write(const image::Image& frame, int index) {
-  impl_->enqueue(image::Image(frame), index);
+void Mp4Sink::write(const image::Image& frame, int index) { impl_->enqueue(frame, index); }
+
+void Mp4Sink::submit(image::Image&& frame, int index) {
+  // converted before the call returns, so the same pixels can be drawn over for the next frame
+  impl_->enqueue(frame, index);
+  impl_->spare = std::move(frame);
 }
 
-void Mp4Sink::submit(image::Image&& frame, int index) { impl_->enqueue(std::move(frame), index); }
-
-image::Image Mp4Sink::spare() {
-  std::lock_guard lock(impl_->mutex);
-  if (impl_->spares.empty()) return {};
-  image::Image frame = std::move(impl_->spares.back());
-  impl_->spares.pop_back();
-  return frame;
-}
+image::Image Mp4Sink::spare() { return std::move(impl_->spare); }
 
 void Mp4Sink::finish() {
   Impl& m = *impl_;

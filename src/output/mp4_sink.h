@@ -16,13 +16,13 @@ struct Mp4Options {
   std::string preset = "veryfast";  // x264 preset: ultrafast .. placebo
   std::string profile = "high";     // H.264 profile: baseline, main, high
   int threads = 0;                  // x264 threads; 0 = automatic (all cores)
-  int queue_frames = 8;             // frames waiting for the encoder before write() blocks
+  int queue_frames = 3;             // frames waiting for the encoder before write() blocks
 };
 
-// Wall time spent on the encoder thread, for `ambient bench`.
+// Wall time spent in the sink's stages, for `ambient bench`.
 struct Mp4Stats {
   long frames = 0;             // frames encoded
-  double convert_ms = 0.0;     // total RGBA -> yuv420p (output/yuv_convert.h)
+  double convert_ms = 0.0;     // total RGBA -> yuv420p, on the caller's thread (yuv_convert.h)
   double encode_ms = 0.0;      // total inside avcodec send/receive (x264 has its own threads too)
   double mux_ms = 0.0;         // total writing packets and the trailer (faststart rewrite)
   double write_wait_ms = 0.0;  // total time write() blocked on a full queue (producer stalls)
@@ -41,10 +41,11 @@ class Mp4Sink : public FrameSink {
   Mp4Sink(const std::string& path, const Mp4Options& options);
   ~Mp4Sink() override;  // aborts if neither finish() nor abort() was called
 
-  // Queues a copy of `frame` (which must be width x height); blocks while the queue is full.
+  // Converts `frame` (which must be width x height) to yuv420p on this thread and queues it
+  // for the encoder thread; blocks while the queue is full.
   // Frames are encoded in call order; `index` only has to increase.
   void write(const image::Image& frame, int index) override;
-  // write() without the copy; the buffer comes back through spare() once it is converted.
+  // write(), keeping the image for spare(): the next frame can be drawn into the same pixels.
   void submit(image::Image&& frame, int index) override;
   image::Image spare() override;
   // Flushes the encoder, writes the trailer, renames to `path`. Throws EncodeError if no frame

@@ -38,26 +38,9 @@ TextLayer::TextLayer(int width, int height) : width_(width), height_(height) {
   io.IniFilename = nullptr;
   io.LogFilename = nullptr;
 
-  // fonts: every size from the embedded DejaVu Sans (the same glyphs on every machine),
-  // rasterized at the pixel sizes used without oversampling: 3x2 oversampling made the atlas
-  // cost ~0.45 s per process, beyond a still's budget
-  for (float size : kFontSizes) {
-    ImFontConfig cfg;
-    cfg.OversampleH = 1;
-    cfg.OversampleV = 1;
-    cfg.FontDataOwnedByAtlas = false;  // the bytes live in the binary
-    ImFont* font = io.Fonts->AddFontFromMemoryTTF(const_cast<unsigned char*>(embeddedFontData()),
-                                                  embeddedFontSize(), size, &cfg, kGlyphRanges);
-    if (!font) {
-      cfg.SizePixels = size;
-      font = io.Fonts->AddFontDefault(&cfg);
-    } else {
-      truetype_ = true;
-    }
-    fonts_.push_back(font);
-  }
-  if (!io.Fonts->Build()) throw RenderError("render: ImGui font atlas failed to build");
-  io.FontDefault = fonts_[1];
+  // fonts are added on first use (load): the whole ladder of sizes made a 4-megapixel atlas
+  // whose rasterization and upload cost a still about 0.1 s
+  fonts_.assign(std::size(kFontSizes), nullptr);
 
   // style: the default dark theme, focus-independent title bar (determinism)
   ImGui::StyleColorsDark();
@@ -79,11 +62,55 @@ TextLayer::~TextLayer() {
   ImGui::DestroyContext(ctx_);
 }
 
-ImFont* TextLayer::pick(float size_px) const {
-  for (ImFont* f : fonts_)
-    if (f->FontSize >= size_px - 0.01f) return f;
-  return fonts_.back();
+namespace {
+// the smallest loaded size not below `size_px` (the largest for anything bigger)
+size_t sizeIndex(float size_px) {
+  for (size_t i = 0; i < std::size(kFontSizes); ++i)
+    if (kFontSizes[i] >= size_px - 0.01f) return i;
+  return std::size(kFontSizes) - 1;
 }
+}  // namespace
+
+void TextLayer::load(float size_px) {
+  // DejaVu Sans from the binary (the same glyphs on every machine), rasterized at the pixel
+  // size without oversampling: 3x2 oversampling cost ~0.45 s per process
+  const size_t i = sizeIndex(size_px);
+  if (fonts_[i]) return;
+  ImGuiIO& io = ImGui::GetIO();
+  ImFontConfig cfg;
+  cfg.OversampleH = 1;
+  cfg.OversampleV = 1;
+  cfg.FontDataOwnedByAtlas = false;  // the bytes live in the binary
+  ImFont* font = io.Fonts->AddFontFromMemoryTTF(const_cast<unsigned char*>(embeddedFontData()),
+                                                embeddedFontSize(), kFontSizes[i], &cfg, kGlyphRanges);
+  if (!font) {
+    cfg.SizePixels = kFontSizes[i];
+    font = io.Fonts->AddFontDefault(&cfg);
+  }
+  fonts_[i] = font;
+  atlas_stale_ = true;
+}
+
+void TextLayer::prepareFonts(const std::vector<PlacedText>& texts, const viz::Overlay& overlay) {
+  // the sizes this frame uses (ImGui needs one font even for an empty frame)
+  if (overlay.visible) load(overlay.font_px);
+  for (const PlacedText& t : texts)
+    if (!t.text->text.empty() && t.text->size_px > 0) load(t.text->size_px);
+  if (std::none_of(fonts_.begin(), fonts_.end(), [](ImFont* f) { return f != nullptr; }))
+    load(kFontSizes[1]);
+  if (!atlas_stale_) return;
+
+  // a new size: rebuild the atlas and replace the backend's texture
+  ImGuiIO& io = ImGui::GetIO();
+  if (!io.Fonts->Build()) throw RenderError("render: ImGui font atlas failed to build");
+  io.FontDefault = *std::find_if(fonts_.begin(), fonts_.end(), [](ImFont* f) { return f != nullptr; });
+  ImGui_ImplOpenGL3_DestroyFontsTexture();
+  if (!ImGui_ImplOpenGL3_CreateFontsTexture())
+    throw RenderError("render: ImGui font texture failed to upload");
+  atlas_stale_ = false;
+}
+
+ImFont* TextLayer::pick(float size_px) const { return fonts_[sizeIndex(size_px)]; }
 
 void TextLayer::draw(const std::vector<PlacedText>& texts, const viz::Overlay& overlay) {
   ImGui::SetCurrentContext(ctx_);
@@ -91,9 +118,10 @@ void TextLayer::draw(const std::vector<PlacedText>& texts, const viz::Overlay& o
   io.DisplaySize = ImVec2(static_cast<float>(width_), static_cast<float>(height_));
   io.DeltaTime = 1.0f / 30.0f;
 
+  prepareFonts(texts, overlay);
+
   // the overlay's font scale is global to the frame (the title bar uses it too)
-  ImFont* overlay_font = pick(overlay.font_px);
-  io.FontGlobalScale = overlay.font_px / overlay_font->FontSize;
+  if (overlay.visible) io.FontGlobalScale = overlay.font_px / pick(overlay.font_px)->FontSize;
 
   ImGui_ImplOpenGL3_NewFrame();
   ImGui::NewFrame();

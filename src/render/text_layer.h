@@ -14,8 +14,9 @@ namespace ambient::render {
 
 class TextLayer {
  public:
-  // Builds the font atlas (DejaVuSans at several sizes; ImGui's default font if missing) and
-  // the backend's GL objects. The GL context must be current. Throws RenderError.
+  // Sets up ImGui and its OpenGL 3 backend; fonts (DejaVu Sans, or ImGui's default font if it
+  // cannot be read) are rasterized at the sizes frames ask for, when they first ask. The GL
+  // context must be current here and in draw(). Throws RenderError.
   TextLayer(int width, int height);
   ~TextLayer();
   TextLayer(const TextLayer&) = delete;
@@ -24,18 +25,17 @@ class TextLayer {
   // Draws `texts` then the overlay into the bound framebuffer. Changes GL state.
   void draw(const std::vector<PlacedText>& texts, const viz::Overlay& overlay);
 
-  // True when DejaVuSans was found (false: ImGui's built-in bitmap font).
-  bool hasTrueTypeFont() const { return truetype_; }
-
  private:
-  ImFont* pick(float size_px) const;
+  void load(float size_px);  // adds the font size that serves size_px, if not yet loaded
+  void prepareFonts(const std::vector<PlacedText>& texts, const viz::Overlay& overlay);
+  ImFont* pick(float size_px) const;  // after prepareFonts() has loaded size_px
   void addText(const PlacedText& placed);
   void addOverlay(const viz::Overlay& overlay);
 
   ImGuiContext* ctx_ = nullptr;
-  std::vector<ImFont*> fonts_;   // ascending pixel sizes
+  std::vector<ImFont*> fonts_;   // one slot per kFontSizes entry, nullptr until loaded
+  bool atlas_stale_ = false;     // a font was added since the atlas was built
   int width_, height_;           // px
-  bool truetype_ = false;
 };
 
 }  // namespace ambient::render

@@ -125,10 +125,10 @@ TEST_F(Mp4SinkTest, DecodedFramesMatchSource) {
 }
 
 TEST_F(Mp4SinkTest, SubmittedFramesAreEncodedAndTheirBuffersComeBack) {
-  // submit() hands the pixels over without a copy; spare() returns buffers the encoder has
-  // converted, so a render of any length reuses a handful of images
+  // submit() converts and keeps the image; spare() gives it back, so a render of any length
+  // draws into one image
   auto sink = ambient::output::makeMp4Sink(file("moved.mp4"), options());
-  EXPECT_TRUE(sink->spare().rgba.empty());  // nothing converted yet
+  EXPECT_TRUE(sink->spare().rgba.empty());  // nothing submitted yet
   int reused = 0;
   for (int k = 0; k < 30; ++k) {
     Image img = sink->spare();
