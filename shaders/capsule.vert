@@ -1,5 +1,6 @@
 // One quad per polyline segment ("capsule": round caps make round joins). Positions arrive in
-// GL pixels (bottom-left origin); the quad is the segment's box grown by the half width + 1 px.
+// GL pixels (bottom-left origin); the quad is the segment's box grown by the half width + 0.5 px,
+// exactly where the coverage ramp (half width + 0.5 - distance) is above zero.
 layout(location = 0) in vec4 a_ends;    // px: a.xy, b.xy
 layout(location = 1) in vec4 a_color0;  // straight sRGB at a
 layout(location = 2) in vec4 a_color1;  // straight sRGB at b
@@ -20,7 +21,7 @@ void main() {
   vec2 n = vec2(-t.y, t.x);
 
   // corner of the grown box for this strip vertex
-  float grow = a_style.y + 1.0;
+  float grow = a_style.y + 0.5;
   vec2 corner = vec2(gl_VertexID & 1, gl_VertexID >> 1);
   float along = mix(-grow, len + grow, corner.x);
   float across = mix(-grow, grow, corner.y);

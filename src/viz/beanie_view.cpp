@@ -89,6 +89,17 @@ WorldRect BeanieView::camera(const BeanieSample& s) const {
 }
 
 namespace {
+// `r` with a margin on every side
+WorldRect grown(const WorldRect& r, double margin) {
+  return {r.xmin - margin, r.xmax + margin, r.ymin - margin, r.ymax + margin};
+}
+
+// the overlap of two rectangles (empty, min > max, if they do not meet)
+WorldRect intersect(const WorldRect& a, const WorldRect& b) {
+  return {std::max(a.xmin, b.xmin), std::min(a.xmax, b.xmax), std::max(a.ymin, b.ymin),
+          std::min(a.ymax, b.ymax)};
+}
+
 // whether `outer` contains `inner` with room to spare for the anti-aliased edge
 bool covers(const WorldRect& outer, const WorldRect& inner) {
   const double pad = 0.01 * std::max(inner.xmax - inner.xmin, inner.ymax - inner.ymin);
@@ -117,11 +128,13 @@ void BeanieView::drawPlatform(Panel& p, const BeanieSample& s) const {
   } else {
     p.items.emplace_back(rect);
   }
-  // a grid fixed to the plate: its motion is the platform's recoil
+  // a grid fixed to the plate: its motion is the platform's recoil. Only the part in view is
+  // drawn, and no minor line under a major one (long thin lines are most of llvmpipe's work)
   const double span = p.world.ymax - p.world.ymin;
   const double step = niceStep(span, 10);
-  addGrid(p.items, plate, step, o.x(), o.y(), mix(fill, palette::kInk, 0.12f), 1.0f * pt_);
-  addGrid(p.items, plate, step * 5, o.x(), o.y(), mix(fill, palette::kInk, 0.25f), 1.6f * pt_);
+  const WorldRect seen = intersect(plate, grown(p.world, 0.02 * span));
+  addGrid(p.items, seen, step, o.x(), o.y(), mix(fill, palette::kInk, 0.12f), 1.0f * pt_, 5);
+  addGrid(p.items, seen, step * 5, o.x(), o.y(), mix(fill, palette::kInk, 0.25f), 1.6f * pt_);
   Polyline border;
   border.points = rect.points;
   border.closed = true;

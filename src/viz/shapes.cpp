@@ -54,9 +54,16 @@ double niceStep(double span, double count) {
 }
 
 void addGrid(std::vector<Item>& items, const WorldRect& r, double step, double ox, double oy,
-             Color color, float width_px) {
-  // vertical then horizontal lines, at ox + k·step inside [xmin, xmax]
+             Color color, float width_px, int skip_every) {
+  // line k sits at origin + k·step; every skip_every-th one is left to a coarser grid on top
+  auto skipped = [&](double pos, double origin) {
+    if (skip_every <= 0) return false;
+    const long k = std::lround((pos - origin) / step);
+    return k % skip_every == 0;
+  };
+  // vertical then horizontal lines inside [xmin, xmax] × [ymin, ymax]
   for (double x = ox + std::ceil((r.xmin - ox) / step) * step; x <= r.xmax; x += step) {
+    if (skipped(x, ox)) continue;
     Polyline l;
     l.points = {{float(x), float(r.ymin)}, {float(x), float(r.ymax)}};
     l.color = color;
@@ -64,6 +71,7 @@ void addGrid(std::vector<Item>& items, const WorldRect& r, double step, double o
     items.emplace_back(std::move(l));
   }
   for (double y = oy + std::ceil((r.ymin - oy) / step) * step; y <= r.ymax; y += step) {
+    if (skipped(y, oy)) continue;
     Polyline l;
     l.points = {{float(r.xmin), float(y)}, {float(r.xmax), float(y)}};
     l.color = color;

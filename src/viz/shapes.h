@@ -27,8 +27,10 @@ std::vector<Vec2> rectOutline(double l, double w);
 // a "nice" grid step (1, 2 or 5 × 10^k) giving about `count` steps across `span`
 double niceStep(double span, double count);
 
-// grid lines every `step` inside the rectangle, offset by (ox, oy), one polyline per line
+// grid lines every `step` inside the rectangle, offset by (ox, oy), one polyline per line;
+// with skip_every = n > 0, every n-th line (those at ox + k·n·step) is left out, for a grid
+// n times coarser drawn on top of it
 void addGrid(std::vector<Item>& items, const WorldRect& rect, double step, double ox, double oy,
-             Color color, float width_px);
+             Color color, float width_px, int skip_every = 0);
 
 }  // namespace ambient::viz
