@@ -49,9 +49,10 @@ constexpr int kVr = 28785, kVg = -26145, kVb = -2640;
 
 }  // namespace
 
-// an AVX2 clone where the CPU has it (chosen at load time), plain x86-64 otherwise; O3 for the
-// vectorizer (the project builds with O2)
-__attribute__((target_clones("avx2", "default"), optimize("O3")))
+// clones for AVX-512 (x86-64-v4: its 32 -> 8 bit truncating stores make it 2.5x faster than
+// AVX2 here, 0.27 vs 0.67 ms for 1080p) and AVX2, chosen at load time, plain x86-64 otherwise;
+// O3 for the vectorizer (the project builds with O2)
+__attribute__((target_clones("arch=x86-64-v4", "avx2", "default"), optimize("O3")))
 void rgbaToYuv420Bt709(const uint8_t* __restrict rgba, int width, int height, uint8_t* __restrict y,
                        int y_stride, uint8_t* __restrict u, int u_stride, uint8_t* __restrict v,
                        int v_stride) {

@@ -1,8 +1,8 @@
 #pragma once
 // RGBA (full range) -> yuv420p with the BT.709 matrix at limited range (Y 16..235, C 16..240),
-// as the MP4 sink tags its videos. Chroma is the mean of each 2 x 2 block. About 4x faster than
-// libswscale's general path for this one conversion (1.4 vs 5.6 ms for 1080p), which matters
-// because it shares two cores with rendering and x264.
+// as the MP4 sink tags its videos. Chroma is the mean of each 2 x 2 block. Much faster than
+// libswscale's general path for this one conversion (0.3-0.7 ms against 5.6 ms for 1080p),
+// which matters because it shares two cores with rendering and x264.
 #include <cstdint>
 
 namespace ambient::output {
