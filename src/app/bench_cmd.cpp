@@ -5,7 +5,6 @@
 //   sweep   the 71-point frequency sweep at T = 400, rtol 1e-10
 //   vortex  velocity evaluation ns/N², the 50-ejection PD run, a 1080p frame with 60×34 arrows
 #include <spawn.h>
-#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -95,13 +94,6 @@ void benchStages(const BenchArgs& a, const scene::SceneSpec& spec, output::X264B
   std::printf("  draw       %7.2f ms/frame\n  read back  %7.2f ms/frame\n", draw / n, read / n);
 }
 
-// user + system CPU seconds of this process so far
-double cpuSeconds() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
-
 struct TimedRun {
   double seconds = 0;      // wall, the whole runRender call
   double cpu_percent = 0;  // process CPU over that time (200 = two cores)
@@ -121,11 +113,11 @@ TimedRun timeRender(const BenchArgs& a, int frames) {
   std::exception_ptr error;
   std::thread worker([&] {
     try {
-      const double cpu0 = cpuSeconds();
+      const double cpu0 = output::processCpuSeconds();
       const auto t0 = Clock::now();
       runRender(r);
       run.seconds = msSince(t0) / 1000;
-      run.cpu_percent = 100 * (cpuSeconds() - cpu0) / run.seconds;
+      run.cpu_percent = 100 * (output::processCpuSeconds() - cpu0) / run.seconds;
     } catch (...) {
       error = std::current_exception();
     }

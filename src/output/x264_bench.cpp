@@ -10,17 +10,12 @@
 #include "output/yuv_convert.h"
 
 namespace ambient::output {
-namespace {
-
-// user + system CPU seconds of the whole process (x264's threads included)
 double processCpuSeconds() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
   auto seconds = [](const timeval& t) { return t.tv_sec + 1e-6 * t.tv_usec; };
   return seconds(u.ru_utime) + seconds(u.ru_stime);
 }
-
-}  // namespace
 
 struct X264Bench::Impl {
   Mp4Options options;

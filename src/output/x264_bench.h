@@ -10,6 +10,9 @@
 
 namespace ambient::output {
 
+// user + system CPU seconds of the whole process so far (every thread included)
+double processCpuSeconds();
+
 struct X264BenchResult {
   long frames = 0;
   double fps = 0.0;          // frames per wall-clock second, flush included

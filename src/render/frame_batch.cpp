@@ -24,6 +24,14 @@ void toScissor(const viz::PixelRect& r, int image_height, int out[4]) {
   out[3] = static_cast<int>(std::max(0L, y1 - y0));
 }
 
+// whether the panel's opaque background covers the whole width x height frame
+bool coversFrame(const viz::Panel& panel, int width, int height) {
+  if (panel.background.a < 1) return false;
+  int box[4];
+  toScissor(panel.viewport, height, box);
+  return box[0] <= 0 && box[1] <= 0 && box[0] + box[2] >= width && box[1] + box[3] >= height;
+}
+
 }  // namespace
 
 PanelMap::PanelMap(const viz::Panel& panel, int height) : image_height(height) {
@@ -107,13 +115,6 @@ int FrameBatch::nextStencilRef() {
     stencil_ref_ = 0;
   }
   return ++stencil_ref_;
-}
-
-bool FrameBatch::coversFrame(const viz::Panel& panel, int width, int height) const {
-  if (panel.background.a < 1) return false;
-  int box[4];
-  toScissor(panel.viewport, height, box);
-  return box[0] <= 0 && box[1] <= 0 && box[0] + box[2] >= width && box[1] + box[3] >= height;
 }
 
 void FrameBatch::addPanelBackground(const viz::Panel& panel) {

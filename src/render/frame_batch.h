@@ -61,7 +61,6 @@ class FrameBatch {
   viz::Color clear_color;                  // what the frame starts as (straight sRGB)
 
  private:
-  bool coversFrame(const viz::Panel& panel, int width, int height) const;
   void addPanelBackground(const viz::Panel& panel);
   void addPolyline(const viz::Polyline& line, const PanelMap& map);
   void addPolygon(const viz::Polygon& poly, const PanelMap& map);
