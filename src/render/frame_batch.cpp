@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "render/simplify.h"
 #include "render/triangulate.h"
 
 namespace ambient::render {
@@ -60,6 +61,7 @@ void FrameBatch::build(const viz::Frame& frame) {
   rasters.clear();
   commands.clear();
   texts.clear();
+  axis_lines.clear();
   height_ = frame.height;  // stencil_ref_ carries over: see nextStencilRef
 
   // an opaque first panel over the whole frame is the clear colour: a clear costs llvmpipe
@@ -77,8 +79,13 @@ void FrameBatch::build(const viz::Frame& frame) {
     if (&panel != cleared) addPanelBackground(panel);
     if (panel.clip) toScissor(panel.viewport, frame.height, scissor_);
     else scissor_[2] = scissor_[3] = -1;
+    // strokes the CPU can draw before any GL command: the first items over the clear colour
+    bool leading = cpu_axis_lines && &panel == cleared;
     for (const viz::Item& item : panel.items) {
-      if (auto* p = std::get_if<viz::Polyline>(&item)) addPolyline(*p, map);
+      const auto* p = std::get_if<viz::Polyline>(&item);
+      leading = leading && p && addAxisLines(*p, map);
+      if (leading) continue;
+      if (p) addPolyline(*p, map);
       else if (auto* g = std::get_if<viz::Polygon>(&item)) addPolygon(*g, map);
       else if (auto* d = std::get_if<viz::Disc>(&item)) addDisc(*d, map);
       else if (auto* a = std::get_if<viz::ArrowField>(&item)) addArrows(*a, map);
@@ -151,22 +158,59 @@ void FrameBatch::addPolyline(const viz::Polyline& line, const PanelMap& map) {
     translucent = std::any_of(line.colors.begin(), line.colors.end(),
                               [](const viz::Color& c) { return c.a < 1; });
 
+  // the points in px; an open one-colour solid line keeps only the points that show (within
+  // 0.01 px, a twentieth of a level of coverage at most): a 1200-point trail becomes ~200
+  scratch_.clear();
+  for (const viz::Vec2& p : line.points) scratch_.push_back(map.gl(p));
+  kept_.clear();
+  if (n > 2 && !line.closed && !per_vertex && line.dash_px <= 0) {
+    keepVisiblePoints(scratch_, 0.01f, kept_);
+  } else {
+    for (size_t i = 0; i < n; ++i) kept_.push_back(static_cast<int>(i));
+  }
+
   // one capsule per segment (a single point is a dot); arc length in px drives dashes
   const int first = static_cast<int>(capsules.size()) / kCapsuleFloats;
-  const size_t segments = n == 1 ? 1 : (line.closed && n > 2 ? n : n - 1);
+  const size_t m = kept_.size();
+  const size_t segments = m == 1 ? 1 : (line.closed && m > 2 ? m : m - 1);
   const float half = 0.5f * line.width_px;
   float arc = 0;
-  viz::Vec2 a = map.gl(line.points[0]);
   for (size_t i = 0; i < segments; ++i) {
-    const size_t j = n == 1 ? 0 : (i + 1) % n;
-    const viz::Vec2 b = map.gl(line.points[j]);
-    pushCapsule(a, b, color(i), color(j), arc, half, line.dash_px);
+    const size_t ia = kept_[i], ib = kept_[m == 1 ? 0 : (i + 1) % m];
+    const viz::Vec2 a = scratch_[ia], b = scratch_[ib];
+    pushCapsule(a, b, color(ia), color(ib), arc, half, line.dash_px);
     arc += std::hypot(b.x - a.x, b.y - a.y);
-    a = b;
   }
   if (translucent) push(Pass::kCapsule, first, static_cast<int>(segments), gl::Stencil::kOnce,
                         nextStencilRef());
   else push(Pass::kCapsule, first, static_cast<int>(segments));
+}
+
+bool FrameBatch::addAxisLines(const viz::Polyline& line, const PanelMap& map) {
+  // only what AxisLineRaster reproduces exactly: one opaque colour, solid, every segment
+  // along x or y in pixels (the panel mapping neither rotates nor shears, so world-aligned
+  // segments stay aligned)
+  const size_t n = line.points.size();
+  if (n < 2 || line.dash_px > 0 || line.width_px <= 0) return false;
+  const viz::Color c = line.colors.empty() ? line.color : line.colors.front();
+  auto same = [&](const viz::Color& o) { return o.r == c.r && o.g == c.g && o.b == c.b && o.a == c.a; };
+  if (c.a < 1 || (!line.colors.empty() && !std::all_of(line.colors.begin(), line.colors.end(), same)))
+    return false;
+  const size_t segments = line.closed && n > 2 ? n : n - 1;
+  scratch_.clear();
+  for (const viz::Vec2& p : line.points) scratch_.push_back(map.gl(p));
+  for (size_t i = 0; i < segments; ++i) {
+    const viz::Vec2 a = scratch_[i], b = scratch_[(i + 1) % n];
+    if (a.x != b.x && a.y != b.y) return false;
+  }
+
+  // one AxisLine a segment, as the GL path draws one capsule a segment
+  for (size_t i = 0; i < segments; ++i) {
+    AxisLine l{scratch_[i], scratch_[(i + 1) % n], 0.5f * line.width_px, c, {}};
+    std::copy(scissor_, scissor_ + 4, l.scissor);
+    axis_lines.push_back(l);
+  }
+  return true;
 }
 
 void FrameBatch::addPolygon(const viz::Polygon& poly, const PanelMap& map) {

@@ -3,6 +3,7 @@
 // commands (no GL calls here). Consecutive items of one kind in one panel share a command.
 #include <vector>
 
+#include "render/axis_lines.h"
 #include "render/gl_wrap.h"
 #include "viz/frame.h"
 
@@ -59,10 +60,15 @@ class FrameBatch {
   std::vector<Command> commands;
   std::vector<PlacedText> texts;
   viz::Color clear_color;                  // what the frame starts as (straight sRGB)
+  // opaque axis-aligned strokes that come first on a frame-covering panel, for the CPU
+  // (AxisLineRaster) instead of capsules when cpu_axis_lines is set
+  std::vector<AxisLine> axis_lines;
+  bool cpu_axis_lines = true;
 
  private:
   void addPanelBackground(const viz::Panel& panel);
   void addPolyline(const viz::Polyline& line, const PanelMap& map);
+  bool addAxisLines(const viz::Polyline& line, const PanelMap& map);
   void addPolygon(const viz::Polygon& poly, const PanelMap& map);
   void addDisc(const viz::Disc& disc, const PanelMap& map);
   void addArrows(const viz::ArrowField& field, const PanelMap& map);
@@ -77,6 +83,7 @@ class FrameBatch {
   int scissor_[4] = {0, 0, -1, -1};
   int stencil_ref_ = 255;                  // last stencil reference used, 1..255
   std::vector<viz::Vec2> scratch_;
+  std::vector<int> kept_;                  // indices into scratch_ a polyline draws
 };
 
 }  // namespace ambient::render

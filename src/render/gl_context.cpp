@@ -45,7 +45,8 @@ GlContext::~GlContext() {
   auto ctx = static_cast<OSMesaContext>(osmesa_);
   OSMesaMakeCurrent(ctx, osmesa_buffer_.data(), GL_UNSIGNED_BYTE, 4, 4);
   glDeleteFramebuffers(1, &draw_fbo_);
-  glDeleteRenderbuffers(1, &draw_color_);
+  if (draw_color_) glDeleteRenderbuffers(1, &draw_color_);
+  if (draw_texture_) glDeleteTextures(1, &draw_texture_);
   glDeleteRenderbuffers(1, &draw_depth_);
   if (resolve_fbo_) glDeleteFramebuffers(1, &resolve_fbo_);
   if (resolve_color_) glDeleteRenderbuffers(1, &resolve_color_);
@@ -56,10 +57,19 @@ void GlContext::createFramebuffers() {
   // draw target: colour + depth/stencil (stencil keeps translucent strokes from double blending)
   glGenFramebuffers(1, &draw_fbo_);
   glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
-  glGenRenderbuffers(1, &draw_color_);
-  glBindRenderbuffer(GL_RENDERBUFFER, draw_color_);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, msaa_, GL_RGBA8, width_, height_);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, draw_color_);
+  if (msaa_ > 0) {
+    glGenRenderbuffers(1, &draw_color_);
+    glBindRenderbuffer(GL_RENDERBUFFER, draw_color_);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, msaa_, GL_RGBA8, width_, height_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, draw_color_);
+  } else {
+    // single-sampled colour is a texture, so CPU-drawn pixels can be uploaded into it
+    glGenTextures(1, &draw_texture_);
+    glBindTexture(GL_TEXTURE_2D, draw_texture_);
+    glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA8, width_, height_);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, draw_texture_, 0);
+    glBindTexture(GL_TEXTURE_2D, 0);
+  }
   glGenRenderbuffers(1, &draw_depth_);
   glBindRenderbuffer(GL_RENDERBUFFER, draw_depth_);
   glRenderbufferStorageMultisample(GL_RENDERBUFFER, msaa_, GL_DEPTH24_STENCIL8, width_, height_);
@@ -100,6 +110,21 @@ void GlContext::makeCurrent() {
   // the viewport starts at the size of OSMesa's tiny buffer: always the whole image
   glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
   glViewport(0, 0, width_, height_);
+}
+
+void GlContext::uploadPixels(int x, int y, int w, int h, const uint8_t* rgba) {
+  // a rectangle of a full-frame, bottom-up RGBA8 image into the colour texture
+  if (!draw_texture_) throw RenderError("render: pixel upload needs a single-sampled framebuffer");
+  glBindTexture(GL_TEXTURE_2D, draw_texture_);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, width_);
+  glPixelStorei(GL_UNPACK_SKIP_PIXELS, x);
+  glPixelStorei(GL_UNPACK_SKIP_ROWS, y);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, x, y, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+  glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+  glBindTexture(GL_TEXTURE_2D, 0);
 }
 
 void GlContext::readPixels(uint8_t* rgba) {

@@ -19,6 +19,10 @@ class GlContext {
   // Makes the context current on this thread and binds the draw framebuffer.
   void makeCurrent();
 
+  // Copies the rectangle x, y, w, h (GL px, bottom-left origin) of `rgba`, a bottom-up
+  // width x height RGBA8 image, into the colour buffer. Single-sampled framebuffers only.
+  void uploadPixels(int x, int y, int w, int h, const uint8_t* rgba);
+
   // Resolves (if multisampled) and reads the colour buffer into `rgba`, top row first.
   void readPixels(uint8_t* rgba);
 
@@ -33,6 +37,7 @@ class GlContext {
   void* osmesa_ = nullptr;                // OSMesaContext
   std::vector<uint8_t> osmesa_buffer_;    // the default framebuffer OSMesa insists on (1x1)
   unsigned draw_fbo_ = 0, draw_color_ = 0, draw_depth_ = 0;
+  unsigned draw_texture_ = 0;             // the colour buffer when single-sampled
   unsigned resolve_fbo_ = 0, resolve_color_ = 0;
   std::vector<uint8_t> scratch_;          // bottom-up rows from glReadPixels
   bool pack_invert_ = false;              // GL_MESA_pack_invert: read rows top-down

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <string>
 
+#include "render/axis_lines.h"
 #include "render/frame_batch.h"
 #include "render/gl_context.h"
 #include "render/gl_wrap.h"
@@ -57,13 +58,17 @@ struct Renderer::Impl {
   int raster_rect_loc, raster_texture_loc;
   TextLayer text;
   FrameBatch batch;
+  AxisLineRaster axis_raster;
   double draw_ms = 0, readback_ms = 0;
 
   explicit Impl(const RenderOptions& o)
       : options(o), context(o.width, o.height, o.msaa), text(o.width, o.height) {
     raster_rect_loc = raster.program->uniform("u_rect");
     raster_texture_loc = raster.program->uniform("u_texture");
+    batch.cpu_axis_lines = o.cpu_axis_lines && context.samples() == 0;
   }
+
+  void drawAxisLines();
 
   void upload();
   void run(const Command& c);
@@ -81,6 +86,14 @@ void Renderer::Impl::upload() {
     const RasterItem& r = batch.rasters[i];
     textures[i]->upload(r.width, r.height, r.rgba.data(), true);
   }
+}
+
+void Renderer::Impl::drawAxisLines() {
+  // CPU strokes over the clear, uploaded box by box before any GL geometry
+  if (batch.axis_lines.empty()) return;
+  axis_raster.draw(batch.axis_lines, batch.clear_color, options.width, options.height);
+  for (const PixelBox& b : axis_raster.boxes())
+    context.uploadPixels(b.x, b.y, b.w, b.h, axis_raster.pixels());
 }
 
 void Renderer::Impl::use(Kind& kind, size_t first) {
@@ -150,6 +163,7 @@ void Renderer::draw(const viz::Frame& frame, image::Image& out) {
   m.batch.build(frame);
   const viz::Color& bg = m.batch.clear_color;
   gl::clear(bg.r * bg.a, bg.g * bg.a, bg.b * bg.a, bg.a);
+  m.drawAxisLines();
   m.upload();
   for (const Command& c : m.batch.commands) m.run(c);
   gl::stencil(gl::Stencil::kOff, 0);

@@ -18,6 +18,9 @@ struct RenderOptions {
   int width = 1280;   // px
   int height = 720;   // px
   int msaa = 0;       // samples; 0 = analytic anti-aliasing only
+  // opaque axis-aligned strokes first on a covering panel drawn on the CPU (AxisLineRaster;
+  // single-sampled only). Off draws them as capsules, the reference its tests compare with.
+  bool cpu_axis_lines = true;
 };
 
 class Renderer {

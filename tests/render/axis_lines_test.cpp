@@ -1,0 +1,157 @@
+// The CPU path for opaque axis-aligned strokes (AxisLineRaster) against the GL capsules it
+// replaces, and which strokes FrameBatch hands to it.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+
+#include "render/axis_lines.h"
+#include "render/frame_batch.h"
+#include "render/renderer.h"
+
+namespace ambient::render {
+namespace {
+
+constexpr int kW = 160, kH = 120;
+const viz::Color kPlate{0.93f, 0.92f, 0.87f, 1};
+
+// a frame whose one panel covers it with an opaque plate, world units = pixels
+viz::Frame plateFrame() {
+  viz::Frame f;
+  f.width = kW;
+  f.height = kH;
+  viz::Panel p;
+  p.viewport = {0, 0, kW, kH};
+  p.world = {0, kW, 0, kH};
+  p.background = kPlate;
+  f.panels.push_back(p);
+  return f;
+}
+
+viz::Polyline segment(viz::Vec2 a, viz::Vec2 b, float width, viz::Color c) {
+  viz::Polyline l;
+  l.points = {a, b};
+  l.width_px = width;
+  l.color = c;
+  return l;
+}
+
+// a grid like a platform's: minor and major lines at fractional positions, crossing, some
+// ending inside the frame (round caps), then a closed border
+viz::Frame gridFrame() {
+  viz::Frame f = plateFrame();
+  auto& items = f.panels[0].items;
+  const viz::Color minor{0.80f, 0.79f, 0.75f, 1}, major{0.62f, 0.61f, 0.58f, 1};
+  for (int i = 0; i < 9; ++i) {
+    const float x = 7.3f + 17.1f * i;
+    items.push_back(segment({x, -5}, {x, kH + 5.0f}, 1.5f, minor));
+  }
+  for (int i = 0; i < 7; ++i) {
+    const float y = 5.6f + 16.7f * i;
+    items.push_back(segment({i % 2 ? 12.2f : -4.0f, y}, {i % 3 ? 140.7f : 170.0f, y}, 1.5f, minor));
+  }
+  items.push_back(segment({41.5f, 10}, {41.5f, 100.25f}, 2.4f, major));
+  items.push_back(segment({0, 60.45f}, {kW, 60.45f}, 2.4f, major));
+  items.push_back(segment({80.8f, 70.2f}, {80.8f, 70.2f}, 3.0f, major));  // a dot
+  viz::Polyline border;
+  border.points = {{20.25f, 15.5f}, {139.5f, 15.5f}, {139.5f, 104.75f}, {20.25f, 104.75f}};
+  border.closed = true;
+  border.width_px = 3;
+  border.color = {0.3f, 0.3f, 0.3f, 1};
+  items.push_back(border);
+  return f;
+}
+
+image::Image render(const viz::Frame& f, bool cpu) {
+  RenderOptions o{kW, kH, 0};
+  o.cpu_axis_lines = cpu;
+  Renderer r(o);
+  return r.draw(f);
+}
+
+// the largest difference of any channel, and how many channels differ at all
+std::pair<int, int> difference(const image::Image& a, const image::Image& b) {
+  int worst = 0, count = 0;
+  for (size_t i = 0; i < a.rgba.size(); ++i) {
+    const int d = std::abs(int(a.rgba[i]) - int(b.rgba[i]));
+    worst = std::max(worst, d);
+    count += d > 0;
+  }
+  return {worst, count};
+}
+
+TEST(AxisLines, MatchTheGlCapsulesToOneLevel) {
+  const viz::Frame f = gridFrame();
+  const image::Image cpu = render(f, true), gl = render(f, false);
+  const auto [worst, count] = difference(cpu, gl);
+  // float interpolation in llvmpipe can tip a rounding: at most one level, on a few pixels
+  EXPECT_LE(worst, 1);
+  EXPECT_LT(count, static_cast<int>(cpu.rgba.size() / 200));
+  // and the lines are there: a minor line's centre column is darker than the plate
+  EXPECT_LT(cpu.pixel(7, 30)[1], 230);
+}
+
+TEST(AxisLines, LinesAfterOtherGeometryStayInOrder) {
+  // a filled square, then a line over it: the line is not leading, so GL draws it on top
+  viz::Frame f = plateFrame();
+  auto& items = f.panels[0].items;
+  items.push_back(viz::Polygon{{{40, 40}, {120, 40}, {120, 80}, {40, 80}}, {0.1f, 0.4f, 0.8f, 1}});
+  items.push_back(segment({20, 60.5f}, {140, 60.5f}, 3, {1, 0, 0, 1}));
+  const image::Image cpu = render(f, true);
+  EXPECT_EQ(difference(cpu, render(f, false)).first, 0);
+  const uint8_t* over_square = cpu.pixel(80, kH - 61);
+  EXPECT_EQ(over_square[0], 255);
+  EXPECT_EQ(over_square[2], 0);
+}
+
+TEST(AxisLines, BatchTakesOnlyLeadingOpaqueAxisStrokes) {
+  viz::Frame f = plateFrame();
+  auto& items = f.panels[0].items;
+  items.push_back(segment({0, 10.5f}, {kW, 10.5f}, 1, {0, 0, 0, 1}));        // taken
+  viz::Polyline stair;                                                      // taken: 2 segments
+  stair.points = {{10, 20}, {50, 20}, {50, 60}};
+  items.push_back(stair);
+  items.push_back(segment({0, 30}, {kW, 30}, 1, {0, 0, 0, 0.5f}));         // translucent: GL
+  items.push_back(segment({0, 40}, {kW, 40}, 1, {0, 0, 0, 1}));            // after GL: GL
+  FrameBatch batch;
+  batch.build(f);
+  EXPECT_EQ(batch.axis_lines.size(), 3u);
+  EXPECT_EQ(batch.capsules.size() / kCapsuleFloats, 2u);
+
+  // diagonal, dashed or without a covering panel: all capsules
+  for (int variant = 0; variant < 3; ++variant) {
+    viz::Frame g = plateFrame();
+    viz::Polyline l = segment({0, 10}, {kW, variant == 0 ? 11.0f : 10.0f}, 1, {0, 0, 0, 1});
+    if (variant == 1) l.dash_px = 4;
+    if (variant == 2) g.panels[0].background.a = 0.5f;
+    g.panels[0].items.push_back(l);
+    batch.build(g);
+    EXPECT_TRUE(batch.axis_lines.empty()) << variant;
+  }
+  // and none when switched off (the multisampled renderer does this)
+  batch.cpu_axis_lines = false;
+  batch.build(f);
+  EXPECT_TRUE(batch.axis_lines.empty());
+}
+
+TEST(AxisLines, BoxIsWhereCoverageCanBeAndClipped) {
+  AxisLine l{{10, 20.5f}, {30, 20.5f}, 1.0f, {0, 0, 0, 1}, {0, 0, -1, -1}};
+  // centres within half width + 0.5 = 1.5 px of the segment, the edge included: rows 19..21
+  // (centres 19.5..21.5), columns 8..31 (8.5 and 31.5 lie exactly 1.5 px past the ends)
+  PixelBox b = axisLineBox(l, 100, 100);
+  EXPECT_EQ(b.x, 8);
+  EXPECT_EQ(b.w, 24);
+  EXPECT_EQ(b.y, 19);
+  EXPECT_EQ(b.h, 3);
+  // a scissor box and the frame both clip
+  l.scissor[0] = 15, l.scissor[1] = 0, l.scissor[2] = 10, l.scissor[3] = 100;
+  b = axisLineBox(l, 100, 100);
+  EXPECT_EQ(b.x, 15);
+  EXPECT_EQ(b.w, 10);
+  l.a = {-50, 20.5f}, l.b = {-10, 20.5f};
+  l.scissor[2] = -1;
+  EXPECT_EQ(axisLineBox(l, 100, 100).w, 0);
+}
+
+}  // namespace
+}  // namespace ambient::render
