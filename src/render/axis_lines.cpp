@@ -2,11 +2,15 @@
 #include "render/axis_lines.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 
 namespace ambient::render {
 namespace {
+
+// pixels are RGBA8 words whose byte k (bits 8k..8k+7) is channel k: R first in memory
+static_assert(std::endian::native == std::endian::little, "AxisLineRaster packs RGBA little-endian");
 
 // float [0, 1] -> unorm8 as llvmpipe converts shader outputs: scaled by 255/256 and added to
 // 2^15, so the float addition rounds to nearest and the low 8 mantissa bits are the result
