@@ -75,6 +75,10 @@ LineAxes axesOf(const AxisLine& l) {
   return {false, std::min(l.a.y, l.b.y), std::max(l.a.y, l.b.y), l.a.x};
 }
 
+// a pixel index from a float position, held to [-2, 2^24] first: far off-frame ends (or a
+// coordinate gone wild) must not overflow the conversion
+int pixelIndex(float v) { return static_cast<int>(std::clamp(v, -2.0f, 16777216.0f)); }
+
 // distance from the pixel centre at u to the segment, along the line (0 beside it)
 float alongOutside(const LineAxes& ax, int i) {
   const float u = static_cast<float>(i) + 0.5f;
@@ -88,10 +92,10 @@ PixelBox axisLineBox(const AxisLine& line, int width, int height) {
   // 0.5 px): outside it the coverage is zero
   const LineAxes ax = axesOf(line);
   const float grow = line.half_width + 0.5f;
-  const int u_lo = static_cast<int>(std::ceil(ax.u0 - grow - 0.5f));
-  const int u_hi = static_cast<int>(std::floor(ax.u1 + grow - 0.5f));
-  const int v_lo = static_cast<int>(std::ceil(ax.c - grow - 0.5f));
-  const int v_hi = static_cast<int>(std::floor(ax.c + grow - 0.5f));
+  const int u_lo = pixelIndex(std::ceil(ax.u0 - grow - 0.5f));
+  const int u_hi = pixelIndex(std::floor(ax.u1 + grow - 0.5f));
+  const int v_lo = pixelIndex(std::ceil(ax.c - grow - 0.5f));
+  const int v_hi = pixelIndex(std::floor(ax.c + grow - 0.5f));
   int x0 = ax.horizontal ? u_lo : v_lo, x1 = ax.horizontal ? u_hi : v_hi;
   int y0 = ax.horizontal ? v_lo : u_lo, y1 = ax.horizontal ? v_hi : u_hi;
 
@@ -154,8 +158,8 @@ void AxisLineRaster::drawLine(const AxisLine& line, const PixelBox& box, uint32_
   const size_t along_step = ax.horizontal ? 1 : width_, across_step = ax.horizontal ? width_ : 1;
   uint32_t* origin = pixels_.data() + static_cast<size_t>(box.y) * width_ + box.x;
   auto pixel = [&](int i, int j) -> uint32_t& { return origin[i * along_step + j * across_step]; };
-  const int side_lo = std::clamp(static_cast<int>(std::ceil(ax.u0 - 0.5f)) - u_first, 0, u_count);
-  const int side_hi = std::clamp(static_cast<int>(std::floor(ax.u1 - 0.5f)) - u_first + 1, side_lo, u_count);
+  const int side_lo = std::clamp(pixelIndex(std::ceil(ax.u0 - 0.5f)) - u_first, 0, u_count);
+  const int side_hi = std::clamp(pixelIndex(std::floor(ax.u1 - 0.5f)) - u_first + 1, side_lo, u_count);
   auto cap = [&](int i) {
     const float out = alongOutside(ax, u_first + i);
     for (int j = 0; j < v_count; ++j)

@@ -199,9 +199,10 @@ bool FrameBatch::addAxisLines(const viz::Polyline& line, const PanelMap& map) {
   const size_t segments = line.closed && n > 2 ? n : n - 1;
   scratch_.clear();
   for (const viz::Vec2& p : line.points) scratch_.push_back(map.gl(p));
+  auto finite = [](viz::Vec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); };
   for (size_t i = 0; i < segments; ++i) {
     const viz::Vec2 a = scratch_[i], b = scratch_[(i + 1) % n];
-    if (a.x != b.x && a.y != b.y) return false;
+    if ((a.x != b.x && a.y != b.y) || !finite(a) || !finite(b)) return false;
   }
 
   // one AxisLine a segment, as the GL path draws one capsule a segment

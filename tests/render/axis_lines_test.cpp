@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 
 #include "render/axis_lines.h"
@@ -151,6 +152,25 @@ TEST(AxisLines, BoxIsWhereCoverageCanBeAndClipped) {
   l.a = {-50, 20.5f}, l.b = {-10, 20.5f};
   l.scissor[2] = -1;
   EXPECT_EQ(axisLineBox(l, 100, 100).w, 0);
+  // ends far beyond any frame (a zoomed-in grid) are held, not overflowed
+  l.a = {-1e30f, 20.5f}, l.b = {1e30f, 20.5f};
+  b = axisLineBox(l, 100, 100);
+  EXPECT_EQ(b.x, 0);
+  EXPECT_EQ(b.w, 100);
+}
+
+TEST(AxisLines, HugeAndNonFiniteCoordinatesAreSafe) {
+  // a line across the frame from far away is drawn like the GL capsule; a NaN one is left
+  // to the GL path (which draws nothing for it)
+  viz::Frame f = plateFrame();
+  f.panels[0].items.push_back(segment({-1e9f, 50.5f}, {1e9f, 50.5f}, 2, {0, 0, 0, 1}));
+  f.panels[0].items.push_back(segment({NAN, 70.5f}, {40, 70.5f}, 2, {0, 0, 0, 1}));
+  FrameBatch batch;
+  batch.build(f);
+  EXPECT_EQ(batch.axis_lines.size(), 1u);
+  const image::Image cpu = render(f, true);
+  EXPECT_LT(cpu.pixel(80, kH - 51)[0], 40);  // the far-reaching line is there
+  EXPECT_LE(difference(cpu, render(f, false)).first, 1);
 }
 
 }  // namespace
