@@ -8,10 +8,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <thread>
+#include <vector>
 
 #include "app/animation.h"
 #include "app/commands.h"
@@ -143,11 +145,13 @@ void benchRender(const BenchArgs& a) {
   // repeated: this machine's speed drifts by 10 % from minute to minute
   output::X264BenchResult x264;
   TimedRun e2e{1e30, 0}, startup{1e30, 0};
+  std::vector<double> pair_ratios;  // each end-to-end run against the x264 run just before it
   for (int rep = 0; rep < a.repeat; ++rep) {
     const output::X264BenchResult x = alone.run();
     if (x.fps > x264.fps) x264 = x;
     const TimedRun run = timeRender(a, frames);
     if (run.seconds < e2e.seconds) e2e = run;
+    pair_ratios.push_back(frames / run.seconds / x.fps);
     const TimedRun one = timeRender(a, 1);
     if (one.seconds < startup.seconds) startup = one;
   }
@@ -171,6 +175,11 @@ void benchRender(const BenchArgs& a) {
               " outside the timing)\n", x264.fps, x264.cpu_percent, x264.frames);
   std::printf("  end to end = %.0f %% of x264 alone; running = %.0f %%\n", 100 * e2e_fps / x264.fps,
               100 * steady_fps / x264.fps);
+  // the machine's speed drifts: run by run, each against the x264 run beside it
+  std::sort(pair_ratios.begin(), pair_ratios.end());
+  std::printf("    run by run  %.0f %% median (%.0f-%.0f %% over %zu pairs)\n",
+              100 * pair_ratios[pair_ratios.size() / 2], 100 * pair_ratios.front(),
+              100 * pair_ratios.back(), pair_ratios.size());
 }
 
 void benchStill(const BenchArgs& a) {

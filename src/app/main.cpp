@@ -83,7 +83,7 @@ CLI::App* addBench(CLI::App& app, BenchArgs& a) {
   c->add_option("what", a.what, "all | render | still | sweep | vortex")
       ->check(CLI::IsMember({"all", "render", "still", "sweep", "vortex"}));
   c->add_option("--frames", a.frames, "Frames of the render benchmark (default 300)");
-  c->add_option("--repeat", a.repeat, "Runs of the end-to-end and x264-alone timings; the best is kept (default 3)")
+  c->add_option("--repeat", a.repeat, "Runs of the end-to-end and x264-alone timings; the best of each is kept, and each pair's ratio reported (default 3)")
       ->check(CLI::Range(1, 100));
   c->add_option("--width", a.width, "Width in px (default 1920)");
   c->add_option("--height", a.height, "Height in px (default 1080)");
