@@ -192,9 +192,11 @@ bool FrameBatch::addAxisLines(const viz::Polyline& line, const PanelMap& map) {
   // segments stay aligned)
   const size_t n = line.points.size();
   if (n < 2 || line.dash_px > 0 || line.width_px <= 0) return false;
-  const viz::Color c = line.colors.empty() ? line.color : line.colors.front();
+  // per-vertex colours count only when there is one per point, as in addPolyline
+  const bool per_vertex = line.colors.size() == n;
+  const viz::Color c = per_vertex ? line.colors.front() : line.color;
   auto same = [&](const viz::Color& o) { return o.r == c.r && o.g == c.g && o.b == c.b && o.a == c.a; };
-  if (c.a < 1 || (!line.colors.empty() && !std::all_of(line.colors.begin(), line.colors.end(), same)))
+  if (c.a < 1 || (per_vertex && !std::all_of(line.colors.begin(), line.colors.end(), same)))
     return false;
   const size_t segments = line.closed && n > 2 ? n : n - 1;
   scratch_.clear();

@@ -129,6 +129,16 @@ TEST(AxisLines, BatchTakesOnlyLeadingOpaqueAxisStrokes) {
     batch.build(g);
     EXPECT_TRUE(batch.axis_lines.empty()) << variant;
   }
+  // colours that are not one per point are ignored, as the GL path ignores them: the line's
+  // own colour decides (here translucent, so GL draws it)
+  {
+    viz::Frame g = plateFrame();
+    viz::Polyline l = segment({0, 10}, {kW, 10}, 1, {0, 0, 0, 0.5f});
+    l.colors = {{0, 0, 0, 1}};
+    g.panels[0].items.push_back(l);
+    batch.build(g);
+    EXPECT_TRUE(batch.axis_lines.empty());
+  }
   // and none when switched off (the multisampled renderer does this)
   batch.cpu_axis_lines = false;
   batch.build(f);
