@@ -20,6 +20,7 @@
 #include "app/errors.h"
 #include "output/mp4_sink.h"
 #include "output/x264_bench.h"
+#include "output/yuv_convert.h"
 #include "render/render_bench.h"
 #include "render/renderer.h"
 #include "scene/load_scene.h"
@@ -78,6 +79,27 @@ void benchStages(const BenchArgs& a, const scene::SceneSpec& spec, output::X264B
     alone.add(img);
     if (i % 10 == 0) images.push_back(img);
   }
+  // draw + read back + convert of a video frame: the whole image then the whole conversion,
+  // against bands of rows converted while they are in cache (as a video render does)
+  const int w = spec.render.width, h = spec.render.height;
+  std::vector<uint8_t> yuv(static_cast<size_t>(w) * h * 3 / 2);
+  const output::YuvPlanes planes{yuv.data(), yuv.data() + w * h, yuv.data() + w * h * 5 / 4, w, w / 2, w / 2};
+  t0 = Clock::now();
+  for (int i = 0; i < n; ++i) {
+    renderer.draw(frames[i], img);
+    output::rgbaRowsToYuv420Bt709(img.rgba.data(), w, 0, h, planes);
+  }
+  const double whole_ms = msSince(t0) / n;
+  t0 = Clock::now();
+  for (int i = 0; i < n; ++i) {
+    renderer.drawInBands(frames[i], kVideoBandRows, [&](const uint8_t* rgba, int y0, int rows) {
+      output::rgbaRowsToYuv420Bt709(rgba, w, y0, rows, planes);
+    });
+  }
+  const double banded_ms = msSince(t0) / n;
+  std::printf("  draw + read back + RGBA->yuv420p  %.2f ms/frame whole, %.2f in bands of %d rows\n",
+              whole_ms, banded_ms, kVideoBandRows);
+
   // encode (convert + x264) on the sink's thread
   const std::string tmp = (std::filesystem::temp_directory_path() / "ambient_bench_stage.mp4").string();
   output::Mp4Options o{spec.render.width, spec.render.height, 30, a.crf, a.preset};

@@ -62,4 +62,8 @@ int runBench(const BenchArgs& args);
 // the scene rendered by scripts/demo and benchmarked by default
 std::string defaultScenePath();
 
+// Rows per read back band of a video frame (render::Renderer::drawInBands): 32 rows of 1080p
+// RGBA are 240 KB, which stay in the core's L2 cache from read back to conversion.
+constexpr int kVideoBandRows = 32;
+
 }  // namespace ambient::app

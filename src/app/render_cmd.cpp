@@ -131,6 +131,7 @@ int renderFrames(const scene::SceneSpec& spec, const RenderArgs& args, OutputKin
   render::Renderer renderer({w, h, spec.render.msaa});
 
   std::unique_ptr<output::FrameSink> sink;
+  output::Mp4Sink* video = nullptr;  // the sink when it takes frames in bands
   if (kind == OutputKind::Video) {
     output::Mp4Options o;
     o.width = w;
@@ -139,7 +140,9 @@ int renderFrames(const scene::SceneSpec& spec, const RenderArgs& args, OutputKin
     o.crf = spec.render.crf;
     o.preset = spec.render.preset;
     makeParentDirectories(args.output);
-    sink = output::makeMp4Sink(args.output, o);
+    auto mp4 = output::makeMp4Sink(args.output, o);
+    if (spec.render.msaa == 0) video = mp4.get();  // banded read back is single-sampled only
+    sink = std::move(mp4);
   } else {
     const auto level = spec.render.png == "small" ? image::PngLevel::Small : image::PngLevel::Fast;
     sink = output::makePngSequenceSink(args.output, level, 2);
@@ -169,10 +172,20 @@ int renderFrames(const scene::SceneSpec& spec, const RenderArgs& args, OutputKin
   int written = 0;
   try {
     while (auto item = queue.pop()) {
-      // draw into a buffer the sink has finished with and hand it over without a copy
-      image::Image img = sink->spare();
-      renderer.draw(item->frame, img);
-      sink->submit(std::move(img), kind == OutputKind::Video ? item->index - first : item->index);
+      const int index = kind == OutputKind::Video ? item->index - first : item->index;
+      if (video) {
+        // each band of rows converted to yuv420p while it is in cache
+        video->beginFrame(index);
+        renderer.drawInBands(item->frame, kVideoBandRows, [video](const uint8_t* rgba, int y0, int rows) {
+          video->writeRows(rgba, y0, rows);
+        });
+        video->endFrame();
+      } else {
+        // draw into a buffer the sink has finished with and hand it over without a copy
+        image::Image img = sink->spare();
+        renderer.draw(item->frame, img);
+        sink->submit(std::move(img), index);
+      }
       progress.update(++written);
     }
   } catch (...) {

@@ -53,6 +53,8 @@ struct Mp4Sink::Impl {
   int last_index = -1;
   bool closed = false;  // finish() or abort() ran, or a failure stopped the sink
   std::string failure;  // why the sink stopped, if it failed; finish() repeats it
+  detail::FramePtr pending;  // the frame beginFrame() started, filled by writeRows()
+  int pending_index = -1, pending_rows = 0;
 
   Impl(const std::string& p, const Mp4Options& o)
       : options(o),
@@ -123,9 +125,8 @@ struct Mp4Sink::Impl {
     ++stats.frames;
   }
 
-  // producer side: `frame` as yuv420p in a recycled (or, while the queue fills, new) buffer
-  detail::FramePtr convert(const image::Image& frame) {
-    const auto t0 = Clock::now();
+  // producer side: a recycled (or, while the queue fills, new) yuv420p buffer to convert into
+  detail::FramePtr takeYuv() {
     detail::FramePtr yuv;
     {
       std::lock_guard lock(mutex);
@@ -138,11 +139,17 @@ struct Mp4Sink::Impl {
     // libavcodec may still hold a reference: then this gives the frame fresh buffers
     const int ret = av_frame_make_writable(yuv.get());
     if (ret < 0) throw EncodeError("cannot reuse the video frame: " + detail::avError(ret));
-    rgbaToYuv420Bt709(frame.rgba.data(), frame.width, frame.height, yuv->data[0], yuv->linesize[0],
-                      yuv->data[1], yuv->linesize[1], yuv->data[2], yuv->linesize[2]);
+    return yuv;
+  }
+
+  // producer side: image rows [y0, y0 + rows) (y0 and rows even) into the same rows of `yuv`
+  void convertRows(const uint8_t* rgba, int y0, int rows, AVFrame* yuv) {
+    const auto t0 = Clock::now();
+    const YuvPlanes planes{yuv->data[0],     yuv->data[1],     yuv->data[2],
+                           yuv->linesize[0], yuv->linesize[1], yuv->linesize[2]};
+    rgbaRowsToYuv420Bt709(rgba, options.width, y0, rows, planes);
     std::lock_guard lock(mutex);
     stats.convert_ms += msSince(t0);
-    return yuv;
   }
 
   // one frame (or nullptr to flush) into x264, every packet it returns into the muxer
@@ -176,8 +183,12 @@ struct Mp4Sink::Impl {
     if (free_yuv.size() < queue.capacity() + 1) free_yuv.push_back(std::move(yuv));
   }
 
-  // the checks of write() and submit(), the conversion, then the frame into the queue
+  // the checks of write(), submit() and beginFrame(); throws EncodeError
+  void checkNext(int width, int height, int index) const;
+  // the checks, the conversion, then the frame into the queue
   void enqueue(const image::Image& frame, int index);
+  // a converted frame into the queue (blocks while it is full)
+  void push(detail::FramePtr&& yuv, int index);
 
   std::string takeError() {
     std::lock_guard lock(mutex);
@@ -227,23 +238,30 @@ Mp4Sink::~Mp4Sink() {
   if (!impl_->closed) impl_->stop();
 }
 
-void Mp4Sink::Impl::enqueue(const image::Image& frame, int index) {
+void Mp4Sink::Impl::checkNext(int width, int height, int index) const {
   if (closed) throw EncodeError(failure.empty() ? "'" + path + "' is already finished" : failure);
-  if (frame.width != options.width || frame.height != options.height) {
-    throw EncodeError("frame " + std::to_string(index) + " is " + std::to_string(frame.width) +
-                      "x" + std::to_string(frame.height) + ", the video is " +
-                      std::to_string(options.width) + "x" + std::to_string(options.height));
+  if (width != options.width || height != options.height) {
+    throw EncodeError("frame " + std::to_string(index) + " is " + std::to_string(width) + "x" +
+                      std::to_string(height) + ", the video is " + std::to_string(options.width) +
+                      "x" + std::to_string(options.height));
   }
   if (index <= last_index)
     throw EncodeError("frame index " + std::to_string(index) + " does not increase");
+}
 
+void Mp4Sink::Impl::enqueue(const image::Image& frame, int index) {
+  checkNext(frame.width, frame.height, index);
   detail::FramePtr yuv;
   try {
-    yuv = convert(frame);
+    yuv = takeYuv();
+    convertRows(frame.rgba.data(), 0, frame.height, yuv.get());
   } catch (const EncodeError& e) {
     fail(e.what());
   }
+  push(std::move(yuv), index);
+}
 
+void Mp4Sink::Impl::push(detail::FramePtr&& yuv, int index) {
   // a failed encoder thread cancels the queue, so push returns false instead of blocking
   const auto t0 = Clock::now();
   const bool queued = queue.push(std::move(yuv));
@@ -266,6 +284,40 @@ void Mp4Sink::submit(image::Image&& frame, int index) {
 }
 
 image::Image Mp4Sink::spare() { return std::move(impl_->spare); }
+
+void Mp4Sink::beginFrame(int index) {
+  Impl& m = *impl_;
+  m.checkNext(m.options.width, m.options.height, index);
+  if (m.pending) throw EncodeError("beginFrame: frame " + std::to_string(m.pending_index) + " is not ended");
+  try {
+    m.pending = m.takeYuv();
+  } catch (const EncodeError& e) {
+    m.fail(e.what());
+  }
+  m.pending_index = index;
+  m.pending_rows = 0;
+}
+
+void Mp4Sink::writeRows(const uint8_t* rgba, int y0, int rows) {
+  Impl& m = *impl_;
+  if (!m.pending) throw EncodeError("writeRows: no frame begun");
+  // bands in order, each an even number of rows (a chroma row covers two)
+  if (y0 != m.pending_rows || rows <= 0 || rows % 2 != 0 || y0 + rows > m.options.height)
+    throw EncodeError("writeRows: " + std::to_string(rows) + " rows from row " + std::to_string(y0) +
+                      " do not follow row " + std::to_string(m.pending_rows) + " of frame " +
+                      std::to_string(m.pending_index) + " (bands go top to bottom, an even number of rows each)");
+  m.convertRows(rgba, y0, rows, m.pending.get());
+  m.pending_rows += rows;
+}
+
+void Mp4Sink::endFrame() {
+  Impl& m = *impl_;
+  if (!m.pending) throw EncodeError("endFrame: no frame begun");
+  if (m.pending_rows != m.options.height)
+    throw EncodeError("endFrame: frame " + std::to_string(m.pending_index) + " has " +
+                      std::to_string(m.pending_rows) + " of " + std::to_string(m.options.height) + " rows");
+  m.push(std::move(m.pending), m.pending_index);
+}
 
 void Mp4Sink::finish() {
   Impl& m = *impl_;

@@ -1,6 +1,7 @@
 #pragma once
 // The MP4 sink: H.264 (libx264) in an MP4 file, encoded on its own thread behind a bounded
 // queue. FFmpeg stays private to this layer; this header includes only image/ and std.
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -48,6 +49,14 @@ class Mp4Sink : public FrameSink {
   // write(), keeping the image for spare(): the next frame can be drawn into the same pixels.
   void submit(image::Image&& frame, int index) override;
   image::Image spare() override;
+
+  // The frame in bands instead of one image (render::Renderer::drawInBands): each band is
+  // converted while it is still in cache. beginFrame(index), then writeRows() for every row
+  // top to bottom (rgba: `rows` rows of width x 4 bytes, rows even), then endFrame(), which
+  // queues the frame (blocking while the queue is full). Throws EncodeError.
+  void beginFrame(int index);
+  void writeRows(const uint8_t* rgba, int y0, int rows);
+  void endFrame();
   // Flushes the encoder, writes the trailer, renames to `path`. Throws EncodeError if no frame
   // was written or anything failed (the partial file is then removed). Later calls do nothing.
   void finish() override;

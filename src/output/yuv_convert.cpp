@@ -67,4 +67,10 @@ void rgbaToYuv420Bt709(const uint8_t* __restrict rgba, int width, int height, ui
   }
 }
 
+void rgbaRowsToYuv420Bt709(const uint8_t* rgba, int width, int y0, int rows, const YuvPlanes& p) {
+  const size_t cy = static_cast<size_t>(y0 / 2);
+  rgbaToYuv420Bt709(rgba, width, rows, p.y + static_cast<size_t>(y0) * p.y_stride, p.y_stride,
+                    p.u + cy * p.u_stride, p.u_stride, p.v + cy * p.v_stride, p.v_stride);
+}
+
 }  // namespace ambient::output

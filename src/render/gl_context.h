@@ -26,12 +26,27 @@ class GlContext {
   // Resolves (if multisampled) and reads the colour buffer into `rgba`, top row first.
   void readPixels(uint8_t* rgba);
 
+  // Reads the colour buffer in bands of `band_rows` rows, top band first, each into a small
+  // buffer that stays in cache, and hands each to `consume(rgba, y0, rows)` (y0: the band's
+  // first image row, counted from the top; rows top-down). Single-sampled framebuffers only.
+  template <class Consume>
+  void readPixelBands(int band_rows, Consume&& consume) {
+    for (int y0 = 0; y0 < height_; y0 += band_rows) {
+      const int rows = y0 + band_rows <= height_ ? band_rows : height_ - y0;
+      readBand(y0, rows);
+      consume(static_cast<const uint8_t*>(band_.data()), y0, rows);
+    }
+    finishBands();
+  }
+
   int width() const { return width_; }
   int height() const { return height_; }
   int samples() const { return msaa_; }
 
  private:
   void createFramebuffers();
+  void readBand(int y0, int rows);  // image rows [y0, y0 + rows) into band_, top row first
+  void finishBands();               // restores the pack state, checks for GL errors
 
   int width_, height_, msaa_;
   void* osmesa_ = nullptr;                // OSMesaContext
@@ -40,6 +55,7 @@ class GlContext {
   unsigned draw_texture_ = 0;             // the colour buffer when single-sampled
   unsigned resolve_fbo_ = 0, resolve_color_ = 0;
   std::vector<uint8_t> scratch_;          // bottom-up rows from glReadPixels
+  std::vector<uint8_t> band_;             // one band of readPixelBands, top row first
   bool pack_invert_ = false;              // GL_MESA_pack_invert: read rows top-down
 };
 

@@ -148,13 +148,12 @@ void Renderer::Impl::run(const Command& c) {
 Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>(options)) {}
 Renderer::~Renderer() = default;
 
-void Renderer::draw(const viz::Frame& frame, image::Image& out) {
+void Renderer::submit(const viz::Frame& frame) {
   Impl& m = *impl_;
   if (frame.width != m.options.width || frame.height != m.options.height)
     throw RenderError("render: frame is " + std::to_string(frame.width) + "x" +
                       std::to_string(frame.height) + " but the renderer is " +
                       std::to_string(m.options.width) + "x" + std::to_string(m.options.height));
-  if (out.width != frame.width || out.height != frame.height) out = image::Image(frame.width, frame.height);
 
   // geometry in item order, then text and overlay on top
   const auto t0 = Clock::now();
@@ -169,11 +168,27 @@ void Renderer::draw(const viz::Frame& frame, image::Image& out) {
   gl::stencil(gl::Stencil::kOff, 0);
   if (!m.batch.texts.empty() || frame.overlay.visible) m.text.draw(m.batch.texts, frame.overlay);
   m.draw_ms = msSince(t0);
+}
 
+void Renderer::draw(const viz::Frame& frame, image::Image& out) {
+  submit(frame);
+  if (out.width != frame.width || out.height != frame.height) out = image::Image(frame.width, frame.height);
   // read back (this waits for the rasterizer to finish)
   const auto t1 = Clock::now();
-  m.context.readPixels(out.rgba.data());
-  m.readback_ms = msSince(t1);
+  impl_->context.readPixels(out.rgba.data());
+  impl_->readback_ms = msSince(t1);
+}
+
+void Renderer::drawInBands(const viz::Frame& frame, int band_rows, const BandConsumer& consume) {
+  if (band_rows < 1) throw RenderError("render: bands of " + std::to_string(band_rows) + " rows");
+  if (impl_->context.samples() > 0)
+    throw RenderError("render: banded read back needs a single-sampled renderer");
+  submit(frame);
+  // read back band by band (the first band waits for the rasterizer); the consumer's time
+  // counts as read back too
+  const auto t1 = Clock::now();
+  impl_->context.readPixelBands(band_rows, consume);
+  impl_->readback_ms = msSince(t1);
 }
 
 image::Image Renderer::draw(const viz::Frame& frame) {

@@ -1,6 +1,8 @@
 #pragma once
 // Renderer: draws a viz::Frame into an RGBA image with OpenGL 3.3 core through OSMesa.
 // Owns the GL context; create, use and destroy it on one thread.
+#include <cstdint>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 
@@ -35,11 +37,20 @@ class Renderer {
   void draw(const viz::Frame& frame, image::Image& out);
   image::Image draw(const viz::Frame& frame);
 
+  // Draws `frame` and hands the picture over in bands of `band_rows` rows, top band first:
+  // consume(rgba, y0, rows) gets rows [y0, y0 + rows) of the image, top-down, valid only during
+  // the call. A consumer that converts each band while it is in cache (the MP4 sink) saves
+  // writing and re-reading a whole frame (8 MB at 1080p). Single-sampled renderers only.
+  using BandConsumer = std::function<void(const uint8_t* rgba, int y0, int rows)>;
+  void drawInBands(const viz::Frame& frame, int band_rows, const BandConsumer& consume);
+
   // Milliseconds spent in the last draw: submitting + rasterizing, and reading back.
   double lastDrawMs() const;
   double lastReadbackMs() const;
 
  private:
+  void submit(const viz::Frame& frame);  // everything up to the read back
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -149,6 +149,49 @@ TEST_F(Mp4SinkTest, SubmittedFramesAreEncodedAndTheirBuffersComeBack) {
     EXPECT_GT(compareImages(sourceFrame(k), d.frames[k]).psnr, 35.0) << "frame " << k;
 }
 
+// frame k handed over as bands of `band` rows (the last one shorter), as a video render does
+void writeInBands(ambient::output::Mp4Sink& sink, const Image& im, int index, int band) {
+  sink.beginFrame(index);
+  for (int y0 = 0; y0 < im.height; y0 += band)
+    sink.writeRows(im.pixel(0, y0), y0, std::min(band, im.height - y0));
+  sink.endFrame();
+}
+
+TEST_F(Mp4SinkTest, FramesInBandsGiveTheSameVideoAsWholeFrames) {
+  encode(file("whole.mp4"), 20);
+  auto sink = ambient::output::makeMp4Sink(file("bands.mp4"), options());
+  for (int k = 0; k < 20; ++k) writeInBands(*sink, sourceFrame(k), k, 32);  // 7 x 32 + 16 rows
+  sink->finish();
+  EXPECT_EQ(sink->stats().frames, 20);
+  const Decoded whole = decodeVideo(file("whole.mp4")), bands = decodeVideo(file("bands.mp4"));
+  ASSERT_EQ(bands.frames.size(), 20u);
+  ASSERT_EQ(whole.frames.size(), 20u);
+  for (int k = 0; k < 20; ++k)
+    ASSERT_EQ(bands.frames[k].rgba, whole.frames[k].rgba) << "frame " << k;
+}
+
+TEST_F(Mp4SinkTest, BandsOutOfOrderOddOrIncompleteThrow) {
+  auto sink = ambient::output::makeMp4Sink(file("a.mp4"), options());
+  const Image im = sourceFrame(0);
+  EXPECT_THROW(sink->writeRows(im.pixel(0, 0), 0, 32), EncodeError);  // no frame begun
+  EXPECT_THROW(sink->endFrame(), EncodeError);
+  sink->beginFrame(0);
+  EXPECT_THROW(sink->beginFrame(1), EncodeError);                      // frame 0 not ended
+  EXPECT_THROW(sink->writeRows(im.pixel(0, 32), 32, 32), EncodeError);  // skips rows 0..31
+  EXPECT_THROW(sink->writeRows(im.pixel(0, 0), 0, 31), EncodeError);    // odd row count
+  sink->writeRows(im.pixel(0, 0), 0, 32);
+  EXPECT_THROW(sink->writeRows(im.pixel(0, 32), 32, kH), EncodeError);  // past the bottom
+  EXPECT_THROW(sink->endFrame(), EncodeError);                          // 32 of 240 rows
+  sink->writeRows(im.pixel(0, 32), 32, kH - 32);
+  sink->endFrame();
+  EXPECT_THROW(sink->beginFrame(0), EncodeError);  // the index must increase
+  writeInBands(*sink, sourceFrame(1), 1, 48);
+  sink->finish();
+  const Decoded d = decodeVideo(file("a.mp4"));
+  ASSERT_EQ(d.frames.size(), 2u);
+  EXPECT_GT(compareImages(sourceFrame(1), d.frames[1]).psnr, 35.0);
+}
+
 TEST_F(Mp4SinkTest, FinishingEarlyGivesShorterValidVideo) {
   // as after Ctrl-C: the producer stops and the sink is finished after 12 frames
   encode(file("short.mp4"), 12);

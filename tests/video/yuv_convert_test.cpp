@@ -2,6 +2,7 @@
 // Y = 16 + 219 (0.2126 R + 0.7152 G + 0.0722 B), Cb = 128 + 224 (B − Y)/1.8556, Cr = 128 + 224 (R − Y)/1.5748.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -92,5 +93,33 @@ TEST(YuvConvert, WideRandomImagesMatchTheDefinition) {
         ASSERT_NEAR(u[j * (w / 2) + i], want.u, 1) << w << ":" << i << "," << j;
         ASSERT_NEAR(v[j * (w / 2) + i], want.v, 1) << w << ":" << i << "," << j;
       }
+  }
+}
+
+TEST(YuvConvert, BandsOfRowsGiveTheSameBytesAsTheWholePicture) {
+  // the video render converts each read back band while it is in cache; any even band size
+  // (the last band shorter) must reproduce the whole-picture conversion byte for byte
+  std::mt19937 rng(11);
+  const int w = 38, h = 26;
+  std::vector<uint8_t> rgba(static_cast<size_t>(w) * h * 4);
+  for (uint8_t& c : rgba) c = static_cast<uint8_t>(rng());
+  std::vector<uint8_t> whole(w * h * 3 / 2);
+  const ambient::output::YuvPlanes all{whole.data(), whole.data() + w * h, whole.data() + w * h * 5 / 4,
+                                       w, w / 2, w / 2};
+  ambient::output::rgbaRowsToYuv420Bt709(rgba.data(), w, 0, h, all);
+  std::vector<uint8_t> reference_whole(whole.size());
+  ambient::output::rgbaToYuv420Bt709(rgba.data(), w, h, reference_whole.data(), w,
+                                     reference_whole.data() + w * h, w / 2,
+                                     reference_whole.data() + w * h * 5 / 4, w / 2);
+  EXPECT_EQ(whole, reference_whole);
+  for (const int band : {2, 6, 8, 24}) {
+    std::vector<uint8_t> banded(whole.size(), 0);
+    const ambient::output::YuvPlanes p{banded.data(), banded.data() + w * h,
+                                       banded.data() + w * h * 5 / 4, w, w / 2, w / 2};
+    for (int y0 = 0; y0 < h; y0 += band) {
+      const int rows = std::min(band, h - y0);
+      ambient::output::rgbaRowsToYuv420Bt709(rgba.data() + static_cast<size_t>(y0) * w * 4, w, y0, rows, p);
+    }
+    EXPECT_EQ(banded, whole) << "bands of " << band << " rows";
   }
 }
