@@ -4,6 +4,7 @@
 //   still   a 1080p PNG still, process start to exit
 //   sweep   the 71-point frequency sweep at T = 400, rtol 1e-10
 //   vortex  velocity evaluation ns/N², the 50-ejection PD run, a 1080p frame with 60×34 arrows
+#include <malloc.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -153,6 +154,11 @@ TimedRun timeRender(const BenchArgs& a, int frames) {
 }
 
 void benchRender(const BenchArgs& a) {
+  // `ambient render` draws on the main thread, whose heap is on huge pages (allocator.h); the
+  // timed renders here run on a worker thread, which would get an arena of its own without
+  // them. One arena for every thread keeps the end-to-end runs and x264 alone (main thread)
+  // under the conditions of a real render. Set before this benchmark starts any thread.
+  mallopt(M_ARENA_MAX, 1);
   const std::string scene = sceneFor(a);
   const scene::SceneSpec spec = scene::loadScene(scene, sizeOverrides(a));
   const int frames = std::min(a.frames, Timeline::of(spec).frames);

@@ -2,10 +2,9 @@
 // The CLI: parses options, runs a subcommand, maps errors onto exit codes (errors.h).
 #include <CLI/CLI.hpp>
 
-#include <malloc.h>
-
 #include <cstdio>
 
+#include "app/allocator.h"
 #include "app/commands.h"
 #include "app/errors.h"
 #include "image/image_error.h"
@@ -101,10 +100,7 @@ int fail(int code, const std::string& message) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // 8 MB frame buffers are allocated and freed every frame on several threads; keep them in the
-  // heap instead of fresh mmaps, whose page faults and zeroing cost ~15 % of a 1080p render
-  mallopt(M_MMAP_THRESHOLD, 256 << 20);
-  mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  tuneAllocator();  // big buffers in the heap, the heap on huge pages (allocator.h)
   CLI::App app{"ambient: agents coupled through an ambient medium, simulated and rendered headless"};
   app.set_version_flag("--version", std::string("ambient ") + AMBIENT_VERSION);
   app.require_subcommand(1);
