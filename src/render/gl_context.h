@@ -46,7 +46,7 @@ class GlContext {
  private:
   void createFramebuffers();
   void readBand(int y0, int rows);  // image rows [y0, y0 + rows) into band_, top row first
-  void finishBands();               // restores the pack state, checks for GL errors
+  void finishBands();               // rebinds the draw framebuffer, checks for GL errors
 
   int width_, height_, msaa_;
   void* osmesa_ = nullptr;                // OSMesaContext
