@@ -12,6 +12,8 @@
 
 #include <cstdint>
 #include <cstdlib>
+#include <fstream>
+#include <string>
 
 namespace ambient::app {
 namespace {
@@ -20,6 +22,24 @@ constexpr size_t kMiB = size_t{1} << 20;
 constexpr size_t kHugePage = 2 * kMiB;
 constexpr size_t kHeapReserve = 512 * kMiB;  // address space only: pages exist once touched
 
+// the first line of a small kernel file, empty if it cannot be read
+std::string firstLine(const char* path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  return line;
+}
+
+// huge pages help only where the kernel gives them to advised memory ("[always]" or
+// "[madvise]"), and the reserve is address space only where overcommit is not strict (mode 2
+// would charge all 512 MB against the commit limit)
+bool hugePagesWorthReserving() {
+  const std::string thp = firstLine("/sys/kernel/mm/transparent_hugepage/enabled");
+  const bool advisable = thp.find("[always]") != std::string::npos ||
+                         thp.find("[madvise]") != std::string::npos;
+  return advisable && firstLine("/proc/sys/vm/overcommit_memory") != "2";
+}
+
 }  // namespace
 
 void tuneAllocator() {
@@ -27,6 +47,8 @@ void tuneAllocator() {
   // heap instead of fresh mmaps, whose page faults and zeroing cost ~15 % of a 1080p render
   mallopt(M_MMAP_THRESHOLD, 256 << 20);
   mallopt(M_TRIM_THRESHOLD, 512 << 20);
+
+  if (!hugePagesWorthReserving()) return;
 
   // grow the main heap once by the reserve (and keep it: the trim threshold is as large),
   // then ask for huge pages over that range. Later growth would be a separate mapping
@@ -39,7 +61,7 @@ void tuneAllocator() {
   mallopt(M_TOP_PAD, 128 << 10);  // back to glibc's default padding for later growth
   const uintptr_t first = (before + kHugePage - 1) & ~(kHugePage - 1);
   if (after > first + kHugePage)  // the heap grew (sbrk can fail, then malloc used mmap)
-    madvise(reinterpret_cast<void*>(first), after - first, MADV_HUGEPAGE);  // EINVAL without THP
+    madvise(reinterpret_cast<void*>(first), after - first, MADV_HUGEPAGE);
 }
 
 }  // namespace ambient::app
