@@ -49,15 +49,6 @@ uint32_t over(uint32_t dst, const Source& s) {
   return out;
 }
 
-uint32_t packClear(const viz::Color& c) {
-  // as the renderer clears: premultiplied, each channel to unorm8 with rounding
-  const float rgba[4] = {c.r * c.a, c.g * c.a, c.b * c.a, c.a};
-  uint32_t word = 0;
-  for (int k = 0; k < 4; ++k)
-    word |= static_cast<uint32_t>(std::lround(std::clamp(rgba[k], 0.0f, 1.0f) * 255)) << (8 * k);
-  return word;
-}
-
 // the capsule shader's coverage: a 1 px ramp centred on the edge, half_width + 0.5 - distance
 float coverage(float grow, float along_out, float across) {
   const float d = std::sqrt(along_out * along_out + across * across);
@@ -86,6 +77,15 @@ float alongOutside(const LineAxes& ax, int i) {
 }
 
 }  // namespace
+
+uint32_t packClear(const viz::Color& c) {
+  // as the renderer clears: premultiplied, each channel to unorm8 with rounding
+  const float rgba[4] = {c.r * c.a, c.g * c.a, c.b * c.a, c.a};
+  uint32_t word = 0;
+  for (int k = 0; k < 4; ++k)
+    word |= static_cast<uint32_t>(std::lround(std::clamp(rgba[k], 0.0f, 1.0f) * 255)) << (8 * k);
+  return word;
+}
 
 PixelBox axisLineBox(const AxisLine& line, int width, int height) {
   // pixel centres strictly inside the quad the shader would be run on (grown by half width +

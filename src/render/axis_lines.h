@@ -14,6 +14,10 @@
 
 namespace ambient::render {
 
+// The colour the frame is cleared to as one RGBA8 word (byte k = channel k, R first in memory):
+// premultiplied, each channel rounded to unorm8 as glClear converts it.
+uint32_t packClear(const viz::Color& c);
+
 // An opaque segment with round caps along x or y. GL pixels: x right, y up from the bottom.
 struct AxisLine {
   viz::Vec2 a, b;                          // px; a.x == b.x or a.y == b.y

@@ -5,6 +5,7 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
+#include <algorithm>
 #include <cstring>
 #include <string>
 
@@ -110,6 +111,22 @@ void GlContext::makeCurrent() {
   // the viewport starts at the size of OSMesa's tiny buffer: always the whole image
   glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
   glViewport(0, 0, width_, height_);
+}
+
+namespace {
+constexpr int kFillRows = 16;  // 120 KB at 1920 px: the fastest band size measured
+}  // namespace
+
+void GlContext::fillColour(uint32_t rgba_word) {
+  if (!draw_texture_) throw RenderError("render: colour fill needs a single-sampled framebuffer");
+  const size_t band_pixels = static_cast<size_t>(width_) * kFillRows;
+  if (fill_band_.size() != band_pixels || fill_band_.front() != rgba_word) fill_band_.assign(band_pixels, rgba_word);
+  glBindTexture(GL_TEXTURE_2D, draw_texture_);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  for (int y = 0; y < height_; y += kFillRows)
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, y, width_, std::min(kFillRows, height_ - y), GL_RGBA,
+                    GL_UNSIGNED_BYTE, fill_band_.data());
+  glBindTexture(GL_TEXTURE_2D, 0);
 }
 
 void GlContext::uploadPixels(int x, int y, int w, int h, const uint8_t* rgba) {

@@ -160,8 +160,11 @@ void Renderer::submit(const viz::Frame& frame) {
   m.context.makeCurrent();
   gl::setDefaultState();
   m.batch.build(frame);
+  // the background: a band copied over the colour buffer (GlContext::fillColour), or a GL
+  // clear where the colour buffer is multisampled
   const viz::Color& bg = m.batch.clear_color;
-  gl::clear(bg.r * bg.a, bg.g * bg.a, bg.b * bg.a, bg.a);
+  if (m.context.samples() == 0) m.context.fillColour(packClear(bg));
+  else gl::clear(bg.r * bg.a, bg.g * bg.a, bg.b * bg.a, bg.a);
   m.drawAxisLines();
   m.upload();
   for (const Command& c : m.batch.commands) m.run(c);

@@ -1,7 +1,9 @@
 // Banded read back (Renderer::drawInBands, the video path) against the whole-image read back.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
+#include <utility>
 #include <vector>
 
 #include "pixel_frame.h"
@@ -60,6 +62,37 @@ TEST(Readback, MultisampledRendererRefusesBands) {
   Renderer msaa(RenderOptions{kW, kH, 4});
   EXPECT_THROW(msaa.drawInBands(asymmetricFrame(), 16, [](const uint8_t*, int, int) {}), RenderError);
   EXPECT_THROW(renderer().drawInBands(asymmetricFrame(), 0, [](const uint8_t*, int, int) {}), RenderError);
+}
+
+TEST(Background, FillsEveryPixelWithTheClearColourAtAnySize) {
+  // the background is uploaded in 16-row bands (GlContext::fillColour): sizes that are not a
+  // multiple of the band, and a second colour after the first, must still cover every pixel
+  for (const auto& [w, h] : {std::pair{70, 37}, std::pair{64, 48}, std::pair{3, 1}}) {
+    Renderer r(RenderOptions{w, h, 0});
+    viz::Frame f;
+    f.width = w;
+    f.height = h;
+    for (const viz::Color bg : {viz::Color{0.93f, 0.92f, 0.88f, 1}, viz::Color{0.1f, 0.5f, 0.9f, 0.5f}}) {
+      f.background = bg;
+      const image::Image img = r.draw(f);
+      // premultiplied and rounded, as glClear stores it
+      const uint8_t want[4] = {static_cast<uint8_t>(std::lround(bg.r * bg.a * 255)),
+                               static_cast<uint8_t>(std::lround(bg.g * bg.a * 255)),
+                               static_cast<uint8_t>(std::lround(bg.b * bg.a * 255)),
+                               static_cast<uint8_t>(std::lround(bg.a * 255))};
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+          ASSERT_EQ(std::memcmp(img.pixel(x, y), want, 4), 0) << w << "x" << h << " at " << x << "," << y;
+    }
+  }
+}
+
+TEST(Background, MatchesTheMultisampledRenderersClear) {
+  // the multisampled renderer still clears with glClear: both give the same background
+  viz::Frame f = pixelFrame();
+  f.background = {0.2f, 0.4f, 0.6f, 1};
+  Renderer msaa(RenderOptions{kW, kH, 4});
+  EXPECT_EQ(renderer().draw(f).rgba, msaa.draw(f).rgba);
 }
 
 }  // namespace
