@@ -55,6 +55,7 @@ struct Mp4Sink::Impl {
   std::string failure;  // why the sink stopped, if it failed; finish() repeats it
   detail::FramePtr pending;  // the frame beginFrame() started, filled by writeRows()
   int pending_index = -1, pending_rows = 0;
+  double pending_convert_ms = 0.0;  // conversion time of the frame not yet queued
 
   Impl(const std::string& p, const Mp4Options& o)
       : options(o),
@@ -142,14 +143,14 @@ struct Mp4Sink::Impl {
     return yuv;
   }
 
-  // producer side: image rows [y0, y0 + rows) (y0 and rows even) into the same rows of `yuv`
+  // producer side: image rows [y0, y0 + rows) (y0 and rows even) into the same rows of `yuv`;
+  // the time goes into the stats with the frame (push), one lock a frame rather than a band
   void convertRows(const uint8_t* rgba, int y0, int rows, AVFrame* yuv) {
     const auto t0 = Clock::now();
     const YuvPlanes planes{yuv->data[0],     yuv->data[1],     yuv->data[2],
                            yuv->linesize[0], yuv->linesize[1], yuv->linesize[2]};
     rgbaRowsToYuv420Bt709(rgba, options.width, y0, rows, planes);
-    std::lock_guard lock(mutex);
-    stats.convert_ms += msSince(t0);
+    pending_convert_ms += msSince(t0);
   }
 
   // one frame (or nullptr to flush) into x264, every packet it returns into the muxer
@@ -183,8 +184,8 @@ struct Mp4Sink::Impl {
     if (free_yuv.size() < queue.capacity() + 1) free_yuv.push_back(std::move(yuv));
   }
 
-  // the checks of write(), submit() and beginFrame(); throws EncodeError
-  void checkNext(int width, int height, int index) const;
+  // the checks of write(), submit() and beginFrame(): open, index increasing; EncodeError
+  void checkNext(int index) const;
   // the checks, the conversion, then the frame into the queue
   void enqueue(const image::Image& frame, int index);
   // a converted frame into the queue (blocks while it is full)
@@ -238,19 +239,19 @@ Mp4Sink::~Mp4Sink() {
   if (!impl_->closed) impl_->stop();
 }
 
-void Mp4Sink::Impl::checkNext(int width, int height, int index) const {
+void Mp4Sink::Impl::checkNext(int index) const {
   if (closed) throw EncodeError(failure.empty() ? "'" + path + "' is already finished" : failure);
-  if (width != options.width || height != options.height) {
-    throw EncodeError("frame " + std::to_string(index) + " is " + std::to_string(width) + "x" +
-                      std::to_string(height) + ", the video is " + std::to_string(options.width) +
-                      "x" + std::to_string(options.height));
-  }
   if (index <= last_index)
     throw EncodeError("frame index " + std::to_string(index) + " does not increase");
 }
 
 void Mp4Sink::Impl::enqueue(const image::Image& frame, int index) {
-  checkNext(frame.width, frame.height, index);
+  checkNext(index);
+  if (frame.width != options.width || frame.height != options.height) {
+    throw EncodeError("frame " + std::to_string(index) + " is " + std::to_string(frame.width) +
+                      "x" + std::to_string(frame.height) + ", the video is " +
+                      std::to_string(options.width) + "x" + std::to_string(options.height));
+  }
   detail::FramePtr yuv;
   try {
     yuv = takeYuv();
@@ -268,7 +269,9 @@ void Mp4Sink::Impl::push(detail::FramePtr&& yuv, int index) {
   {
     std::lock_guard lock(mutex);
     stats.write_wait_ms += msSince(t0);
+    stats.convert_ms += pending_convert_ms;
   }
+  pending_convert_ms = 0.0;
   const std::string why = takeError();
   if (!queued || !why.empty()) fail(why.empty() ? "'" + path + "' was aborted" : why);
   last_index = index;
@@ -287,7 +290,7 @@ image::Image Mp4Sink::spare() { return std::move(impl_->spare); }
 
 void Mp4Sink::beginFrame(int index) {
   Impl& m = *impl_;
-  m.checkNext(m.options.width, m.options.height, index);
+  m.checkNext(index);
   if (m.pending) throw EncodeError("beginFrame: frame " + std::to_string(m.pending_index) + " is not ended");
   try {
     m.pending = m.takeYuv();

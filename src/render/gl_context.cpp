@@ -175,19 +175,21 @@ void GlContext::readPixels(uint8_t* rgba) {
     throw RenderError("render: GL error " + std::to_string(err) + " during draw/read back");
 }
 
-void GlContext::readBand(int y0, int rows) {
+void GlContext::beginBands() {
   if (msaa_ > 0) throw RenderError("render: banded read back needs a single-sampled framebuffer");
-  const size_t row = static_cast<size_t>(width_) * 4;
-  if (band_.size() < row * rows) band_.resize(row * rows);
   glDisable(GL_SCISSOR_TEST);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  if (pack_invert_) glPixelStorei(GL_PACK_INVERT_MESA, GL_TRUE);
+}
+
+void GlContext::readBand(int y0, int rows) {
+  const size_t row = static_cast<size_t>(width_) * 4;
+  if (band_.size() < row * rows) band_.resize(row * rows);
   // image row y is GL row height - 1 - y: the band is GL rows [height - y0 - rows, height - y0)
   const int gl_y = height_ - y0 - rows;
   if (pack_invert_) {
-    glPixelStorei(GL_PACK_INVERT_MESA, GL_TRUE);
     glReadPixels(0, gl_y, width_, rows, GL_RGBA, GL_UNSIGNED_BYTE, band_.data());
-    glPixelStorei(GL_PACK_INVERT_MESA, GL_FALSE);
   } else {
     if (scratch_.size() < row * rows) scratch_.resize(row * rows);
     glReadPixels(0, gl_y, width_, rows, GL_RGBA, GL_UNSIGNED_BYTE, scratch_.data());
@@ -197,6 +199,7 @@ void GlContext::readBand(int y0, int rows) {
 }
 
 void GlContext::finishBands() {
+  if (pack_invert_) glPixelStorei(GL_PACK_INVERT_MESA, GL_FALSE);
   glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
   if (GLenum err = glGetError(); err != GL_NO_ERROR)
     throw RenderError("render: GL error " + std::to_string(err) + " during draw/read back");

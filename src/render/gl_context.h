@@ -38,6 +38,7 @@ class GlContext {
   // first image row, counted from the top; rows top-down). Single-sampled framebuffers only.
   template <class Consume>
   void readPixelBands(int band_rows, Consume&& consume) {
+    beginBands();
     for (int y0 = 0; y0 < height_; y0 += band_rows) {
       const int rows = y0 + band_rows <= height_ ? band_rows : height_ - y0;
       readBand(y0, rows);
@@ -52,8 +53,10 @@ class GlContext {
 
  private:
   void createFramebuffers();
+  void beginBands();                // the read state for every band: once a frame
   void readBand(int y0, int rows);  // image rows [y0, y0 + rows) into band_, top row first
-  void finishBands();               // rebinds the draw framebuffer, checks for GL errors
+  void finishBands();               // restores the pack state and the draw framebuffer,
+                                    // checks for GL errors
 
   int width_, height_, msaa_;
   void* osmesa_ = nullptr;                // OSMesaContext
