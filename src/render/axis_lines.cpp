@@ -111,82 +111,152 @@ PixelBox axisLineBox(const AxisLine& line, int width, int height) {
   return {x0, y0, x1 - x0 + 1, y1 - y0 + 1};
 }
 
-void AxisLineRaster::draw(const std::vector<AxisLine>& lines, const viz::Color& clear, int width,
-                          int height) {
-  if (width != width_ || height != height_) {
-    width_ = width;
-    height_ = height;
-    pixels_.assign(static_cast<size_t>(width) * height, 0);
-  }
-
-  // every box starts as the clear colour, then the lines go on in order (crossings overlap
-  // boxes, so all are cleared before any is drawn)
-  const uint32_t background = packClear(clear);
-  boxes_.clear();
-  for (const AxisLine& l : lines) boxes_.push_back(axisLineBox(l, width, height));
-  for (const PixelBox& b : boxes_)
-    for (int y = b.y; y < b.y + b.h; ++y) {
-      uint32_t* row = pixels_.data() + static_cast<size_t>(y) * width_;
-      std::fill(row + b.x, row + b.x + b.w, background);
+void AxisLineRaster::prepare(const std::vector<AxisLine>& lines) {
+  // per line: its box, where its segment's side ends and its caps begin, and the coverage
+  // and source of each row (horizontal) or column (vertical) beside the segment
+  prepared_.resize(lines.size());
+  for (size_t i = 0; i < lines.size(); ++i) {
+    const AxisLine& line = lines[i];
+    const LineAxes ax = axesOf(line);
+    Prepared& p = prepared_[i];
+    p.line = &line;
+    p.horizontal = ax.horizontal;
+    p.u0 = ax.u0, p.u1 = ax.u1;
+    p.grow = line.half_width + 0.5f;
+    p.box = axisLineBox(line, width_, height_);
+    const int u_first = ax.horizontal ? p.box.x : p.box.y, u_count = ax.horizontal ? p.box.w : p.box.h;
+    const int v_first = ax.horizontal ? p.box.y : p.box.x, v_count = ax.horizontal ? p.box.h : p.box.w;
+    p.side_lo = u_first + std::clamp(pixelIndex(std::ceil(ax.u0 - 0.5f)) - u_first, 0, u_count);
+    p.side_hi = u_first + std::clamp(pixelIndex(std::floor(ax.u1 - 0.5f)) - u_first + 1,
+                                     p.side_lo - u_first, u_count);
+    p.across.resize(p.box.w > 0 ? v_count : 0);
+    for (size_t j = 0; j < p.across.size(); ++j) {
+      Across& a = p.across[j];
+      a.v = static_cast<float>(v_first + static_cast<int>(j)) + 0.5f - ax.c;
+      a.cov = coverage(p.grow, 0, a.v);
+      a.source = sourceOf(line.color, a.cov);
+      a.over_clear = over(background_, a.source);
     }
-  for (size_t i = 0; i < lines.size(); ++i)
-    if (boxes_[i].w > 0) drawLine(lines[i], boxes_[i], background);
-
-  boxes_.erase(std::remove_if(boxes_.begin(), boxes_.end(), [](const PixelBox& b) { return b.w == 0; }),
-               boxes_.end());
+  }
 }
 
-void AxisLineRaster::drawLine(const AxisLine& line, const PixelBox& box, uint32_t clear) {
-  const LineAxes ax = axesOf(line);
-  const float grow = line.half_width + 0.5f;
-
-  // across the line: one coverage per row (horizontal) or column (vertical) beside the
-  // segment, and the result it gives over the clear colour
-  const int v_first = ax.horizontal ? box.y : box.x, v_count = ax.horizontal ? box.h : box.w;
-  const int u_first = ax.horizontal ? box.x : box.y, u_count = ax.horizontal ? box.w : box.h;
-  across_.resize(v_count);
-  for (int j = 0; j < v_count; ++j) {
-    Across& a = across_[j];
-    a.v = static_cast<float>(v_first + j) + 0.5f - ax.c;
-    a.cov = coverage(grow, 0, a.v);
-    a.source = sourceOf(line.color, a.cov);
-    a.over_clear = over(clear, a.source);
+bool AxisLineRaster::linesOnRow(int y, std::vector<int>& on_row) const {
+  on_row.clear();
+  bool composed = false;
+  for (size_t i = 0; i < prepared_.size(); ++i) {
+    const Prepared& p = prepared_[i];
+    if (p.box.w == 0 || y < p.box.y || y >= p.box.y + p.box.h) continue;
+    on_row.push_back(static_cast<int>(i));
+    composed = composed || p.horizontal || y < p.side_lo || y >= p.side_hi;
   }
+  return composed;
+}
 
-  // along the line: pixel centres on the segment share their row's (column's) coverage; past
-  // its ends, in the round caps, each pixel has its own
-  const size_t along_step = ax.horizontal ? 1 : width_, across_step = ax.horizontal ? width_ : 1;
-  uint32_t* origin = pixels_.data() + static_cast<size_t>(box.y) * width_ + box.x;
-  auto pixel = [&](int i, int j) -> uint32_t& { return origin[i * along_step + j * across_step]; };
-  const int side_lo = std::clamp(pixelIndex(std::ceil(ax.u0 - 0.5f)) - u_first, 0, u_count);
-  const int side_hi = std::clamp(pixelIndex(std::floor(ax.u1 - 0.5f)) - u_first + 1, side_lo, u_count);
-  auto cap = [&](int i) {
-    const float out = alongOutside(ax, u_first + i);
-    for (int j = 0; j < v_count; ++j)
-      if (const float cov = coverage(grow, out, across_[j].v); cov > 0) {
-        uint32_t& p = pixel(i, j);
-        p = over(p, sourceOf(line.color, cov));
-      }
+void AxisLineRaster::composeRow(int y, const std::vector<int>& on_row, uint32_t* row) const {
+  std::fill(row, row + width_, background_);
+  // beside a segment: the shared result where only the clear colour lies under the pixel
+  // (all but the crossings), else the blend
+  auto side = [this](uint32_t& p, const Across& a) {
+    if (a.cov > 0) p = p == background_ ? a.over_clear : over(p, a.source);
   };
-  for (int i = 0; i < side_lo; ++i) cap(i);
-  for (int i = side_hi; i < u_count; ++i) cap(i);
+  // in a round cap each pixel has its own coverage
+  auto cap = [](uint32_t& p, const Prepared& l, float along_out, float across) {
+    if (const float cov = coverage(l.grow, along_out, across); cov > 0) p = over(p, sourceOf(l.line->color, cov));
+  };
+  for (const int i : on_row) {
+    const Prepared& l = prepared_[i];
+    const LineAxes ax{l.horizontal, l.u0, l.u1, 0};
+    if (l.horizontal) {
+      // this row is one row across the line: its pixels run along it
+      const Across& a = l.across[y - l.box.y];
+      const int end = l.box.x + l.box.w;
+      const int side_lo = std::clamp(l.side_lo, l.box.x, end), side_hi = std::clamp(l.side_hi, side_lo, end);
+      for (int x = l.box.x; x < side_lo; ++x) cap(row[x], l, alongOutside(ax, x), a.v);
+      for (int x = side_lo; x < side_hi; ++x) side(row[x], a);
+      for (int x = side_hi; x < end; ++x) cap(row[x], l, alongOutside(ax, x), a.v);
+    } else if (y >= l.side_lo && y < l.side_hi) {
+      // beside a vertical segment: each column its own across
+      for (int x = l.box.x; x < l.box.x + l.box.w; ++x) side(row[x], l.across[x - l.box.x]);
+    } else {
+      const float out = alongOutside(ax, y);
+      for (int x = l.box.x; x < l.box.x + l.box.w; ++x) cap(row[x], l, out, l.across[x - l.box.x].v);
+    }
+  }
+}
 
-  // beside the segment: the shared result where only the clear colour lies under the pixel
-  // (all but the crossings), else the blend. Rows of a horizontal line run along memory,
-  // so its loop is across-then-along; a vertical line's the other way round.
-  auto side = [&](int i, int j) {
-    uint32_t& p = pixel(i, j);
-    p = p == clear ? across_[j].over_clear : over(p, across_[j].source);
-  };
-  if (ax.horizontal) {
-    for (int j = 0; j < v_count; ++j)
-      if (across_[j].cov > 0)
-        for (int i = side_lo; i < side_hi; ++i) side(i, j);
+size_t AxisLineRaster::appendRow(int y, const std::vector<int>& on_row) {
+  const size_t offset = rows_.size();
+  rows_.resize(offset + static_cast<size_t>(width_));
+  composeRow(y, on_row, rows_.data() + offset);
+  return offset;
+}
+
+std::vector<int> AxisLineRaster::stretchEnds() const {
+  // the rows where the lines crossing a row, or the way one crosses it, can change
+  std::vector<int> ends = {0, height_};
+  for (const Prepared& p : prepared_) {
+    if (p.box.w == 0) continue;
+    ends.push_back(p.box.y);
+    ends.push_back(p.box.y + p.box.h);
+    if (!p.horizontal) {
+      ends.push_back(std::clamp(p.side_lo, p.box.y, p.box.y + p.box.h));
+      ends.push_back(std::clamp(p.side_hi, p.box.y, p.box.y + p.box.h));
+    }
+  }
+  std::sort(ends.begin(), ends.end());
+  ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
+  return ends;
+}
+
+void AxisLineRaster::addComposedRow(size_t offset, int y) {
+  const bool follows = !runs_.empty() && !runs_.back().repeated &&
+                       run_offsets_.back() + static_cast<size_t>(runs_.back().rows) * width_ == offset;
+  if (follows) {
+    ++runs_.back().rows;
   } else {
-    for (int i = side_lo; i < side_hi; ++i)
-      for (int j = 0; j < v_count; ++j)
-        if (across_[j].cov > 0) side(i, j);
+    runs_.push_back({y, 1, nullptr, false});
+    run_offsets_.push_back(offset);
   }
+}
+
+void AxisLineRaster::draw(const std::vector<AxisLine>& lines, const viz::Color& clear, int width,
+                          int height) {
+  width_ = width;
+  height_ = height;
+  background_ = packClear(clear);
+  prepare(lines);
+  rows_.clear();
+  patterns_.clear();
+  runs_.clear();
+  run_offsets_.clear();
+
+  // bottom to top, in stretches of rows that the same lines cross in the same way (between
+  // consecutive ends of boxes, segments and caps). A stretch only vertical segments cross is
+  // one row repeated: it extends the run below when that repeats the same row, and reuses an
+  // earlier row crossed by the same lines. Any other row is composed on its own and joins
+  // the run of composed rows just below it.
+  std::vector<int> on_row;
+  const std::vector<int> ends = stretchEnds();
+  for (size_t k = 0; k + 1 < ends.size(); ++k) {
+    const int y0 = ends[k], y1 = ends[k + 1];
+    if (linesOnRow(y0, on_row)) {
+      for (int y = y0; y < y1; ++y) addComposedRow(appendRow(y, on_row), y);
+      continue;
+    }
+    auto pattern = std::find_if(patterns_.begin(), patterns_.end(), [&](const Pattern& p) { return p.lines == on_row; });
+    if (pattern == patterns_.end()) {
+      patterns_.push_back({on_row, appendRow(y0, on_row)});
+      pattern = patterns_.end() - 1;
+    }
+    if (!runs_.empty() && runs_.back().repeated && run_offsets_.back() == pattern->offset) {
+      runs_.back().rows += y1 - y0;
+    } else {
+      runs_.push_back({y0, y1 - y0, nullptr, true});
+      run_offsets_.push_back(pattern->offset);
+    }
+  }
+  // rows_ has stopped growing: point the runs at their pixels
+  for (size_t k = 0; k < runs_.size(); ++k) runs_[k].pixels = rows_.data() + run_offsets_[k];
 }
 
 }  // namespace ambient::render

@@ -117,30 +117,28 @@ namespace {
 constexpr int kFillRows = 16;  // 120 KB at 1920 px: the fastest band size measured
 }  // namespace
 
-void GlContext::fillColour(uint32_t rgba_word) {
-  if (!draw_texture_) throw RenderError("render: colour fill needs a single-sampled framebuffer");
-  const size_t band_pixels = static_cast<size_t>(width_) * kFillRows;
-  if (fill_band_.size() != band_pixels || fill_band_.front() != rgba_word) fill_band_.assign(band_pixels, rgba_word);
+void GlContext::uploadRows(int y, int rows, const uint32_t* pixels, bool repeated) {
+  if (!draw_texture_) throw RenderError("render: row upload needs a single-sampled framebuffer");
+  if (y < 0 || rows < 0 || y + rows > height_)
+    throw RenderError("render: rows " + std::to_string(y) + " to " + std::to_string(y + rows) +
+                      " lie outside the " + std::to_string(height_) + "-row framebuffer");
   glBindTexture(GL_TEXTURE_2D, draw_texture_);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  for (int y = 0; y < height_; y += kFillRows)
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, y, width_, std::min(kFillRows, height_ - y), GL_RGBA,
-                    GL_UNSIGNED_BYTE, fill_band_.data());
-  glBindTexture(GL_TEXTURE_2D, 0);
-}
-
-void GlContext::uploadPixels(int x, int y, int w, int h, const uint8_t* rgba) {
-  // a rectangle of a full-frame, bottom-up RGBA8 image into the colour texture
-  if (!draw_texture_) throw RenderError("render: pixel upload needs a single-sampled framebuffer");
-  glBindTexture(GL_TEXTURE_2D, draw_texture_);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glPixelStorei(GL_UNPACK_ROW_LENGTH, width_);
-  glPixelStorei(GL_UNPACK_SKIP_PIXELS, x);
-  glPixelStorei(GL_UNPACK_SKIP_ROWS, y);
-  glTexSubImage2D(GL_TEXTURE_2D, 0, x, y, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
-  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
-  glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
-  glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+  if (!repeated) {
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, y, width_, rows, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
+  } else {
+    // one row copied into a band of kFillRows (kept while the row stays the same), the band
+    // uploaded as often as it takes
+    const size_t row_bytes = static_cast<size_t>(width_) * 4;
+    if (fill_band_.size() != static_cast<size_t>(width_) * kFillRows ||
+        std::memcmp(fill_band_.data(), pixels, row_bytes) != 0) {
+      fill_band_.resize(static_cast<size_t>(width_) * kFillRows);
+      for (int r = 0; r < kFillRows; ++r) std::memcpy(fill_band_.data() + static_cast<size_t>(r) * width_, pixels, row_bytes);
+    }
+    for (int y0 = y; y0 < y + rows; y0 += kFillRows)
+      glTexSubImage2D(GL_TEXTURE_2D, 0, 0, y0, width_, std::min(kFillRows, y + rows - y0), GL_RGBA,
+                      GL_UNSIGNED_BYTE, fill_band_.data());
+  }
   glBindTexture(GL_TEXTURE_2D, 0);
 }
 

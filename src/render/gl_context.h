@@ -19,16 +19,15 @@ class GlContext {
   // Makes the context current on this thread and binds the draw framebuffer.
   void makeCurrent();
 
-  // Copies the rectangle x, y, w, h (GL px, bottom-left origin) of `rgba`, a bottom-up
-  // width x height RGBA8 image, into the colour buffer. Single-sampled framebuffers only.
-  void uploadPixels(int x, int y, int w, int h, const uint8_t* rgba);
-
-  // Fills the whole colour buffer with one RGBA8 word (byte k = channel k) by uploading one
-  // small band of it over and over. Single-sampled framebuffers only.
-  // Why: llvmpipe's glClear fills each 64 x 64 tile 256 bytes at a time (0.44 ms at 1080p);
-  // copying a band that stays in cache takes 0.12-0.18 ms, and the tiles no geometry touches
-  // then have nothing to do when the frame is rasterized.
-  void fillColour(uint32_t rgba_word);
+  // Copies `rows` rows of RGBA8 words (byte k = channel k), `width` a row, into the colour
+  // buffer from GL row y (row 0 = bottom) up: the rows at `pixels` one after another, or,
+  // when `repeated`, the one row at `pixels` in each of them. Single-sampled framebuffers
+  // only; throws RenderError for rows outside the framebuffer.
+  // Why repeated rows: a background is mostly one row over and over (a plain colour, or the
+  // vertical lines of a grid). That row goes into a small band that stays in cache, and the
+  // band is uploaded again and again: at 1080p a plain fill takes 0.12-0.18 ms this way, where
+  // llvmpipe's glClear (which fills each 64 x 64 tile 256 bytes at a time) takes 0.44 ms.
+  void uploadRows(int y, int rows, const uint32_t* pixels, bool repeated);
 
   // Resolves (if multisampled) and reads the colour buffer into `rgba`, top row first.
   void readPixels(uint8_t* rgba);
@@ -66,7 +65,7 @@ class GlContext {
   unsigned resolve_fbo_ = 0, resolve_color_ = 0;
   std::vector<uint8_t> scratch_;          // bottom-up rows from glReadPixels
   std::vector<uint8_t> band_;             // one band of readPixelBands, top row first
-  std::vector<uint32_t> fill_band_;       // kFillRows rows of the last fillColour word
+  std::vector<uint32_t> fill_band_;       // kFillRows copies of the last repeated row
   bool pack_invert_ = false;              // GL_MESA_pack_invert: read rows top-down
 };
 

@@ -58,7 +58,7 @@ struct Renderer::Impl {
   int raster_rect_loc, raster_texture_loc;
   TextLayer text;
   FrameBatch batch;
-  AxisLineRaster axis_raster;
+  AxisLineRaster background;  // the clear colour and the CPU strokes, as runs of rows
   double draw_ms = 0, readback_ms = 0;
 
   explicit Impl(const RenderOptions& o)
@@ -68,7 +68,7 @@ struct Renderer::Impl {
     batch.cpu_axis_lines = o.cpu_axis_lines && context.samples() == 0;
   }
 
-  void drawAxisLines();
+  void drawBackground();
 
   void upload();
   void run(const Command& c);
@@ -88,12 +88,16 @@ void Renderer::Impl::upload() {
   }
 }
 
-void Renderer::Impl::drawAxisLines() {
-  // CPU strokes over the clear, uploaded box by box before any GL geometry
-  if (batch.axis_lines.empty()) return;
-  axis_raster.draw(batch.axis_lines, batch.clear_color, options.width, options.height);
-  for (const PixelBox& b : axis_raster.boxes())
-    context.uploadPixels(b.x, b.y, b.w, b.h, axis_raster.pixels());
+void Renderer::Impl::drawBackground() {
+  // the clear colour and the CPU strokes over it, uploaded run of rows by run of rows before
+  // any GL geometry; a GL clear where the colour buffer is multisampled (it has no CPU strokes)
+  const viz::Color& bg = batch.clear_color;
+  if (context.samples() > 0) {
+    gl::clear(bg.r * bg.a, bg.g * bg.a, bg.b * bg.a, bg.a);
+    return;
+  }
+  background.draw(batch.axis_lines, bg, options.width, options.height);
+  for (const RowRun& run : background.runs()) context.uploadRows(run.y, run.rows, run.pixels, run.repeated);
 }
 
 void Renderer::Impl::use(Kind& kind, size_t first) {
@@ -160,12 +164,7 @@ void Renderer::submit(const viz::Frame& frame) {
   m.context.makeCurrent();
   gl::setDefaultState();
   m.batch.build(frame);
-  // the background: a band copied over the colour buffer (GlContext::fillColour), or a GL
-  // clear where the colour buffer is multisampled
-  const viz::Color& bg = m.batch.clear_color;
-  if (m.context.samples() == 0) m.context.fillColour(packClear(bg));
-  else gl::clear(bg.r * bg.a, bg.g * bg.a, bg.b * bg.a, bg.a);
-  m.drawAxisLines();
+  m.drawBackground();
   m.upload();
   for (const Command& c : m.batch.commands) m.run(c);
   gl::stencil(gl::Stencil::kOff, 0);

@@ -1,5 +1,6 @@
 // The CPU path for opaque axis-aligned strokes (AxisLineRaster) against the GL capsules it
-// replaces, and which strokes FrameBatch hands to it.
+// replaces, the runs of background rows it hands to the upload, and which strokes FrameBatch
+// hands to it.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -81,7 +82,61 @@ std::pair<int, int> difference(const image::Image& a, const image::Image& b) {
   return {worst, count};
 }
 
+// the background as a whole image, bottom row first, rebuilt from the raster's runs
+std::vector<uint32_t> fromRuns(const AxisLineRaster& r, int w, int h) {
+  std::vector<uint32_t> img(static_cast<size_t>(w) * h, 0xdeadbeef);
+  int next = 0;
+  for (const RowRun& run : r.runs()) {
+    EXPECT_EQ(run.y, next) << "runs are bottom to top and leave no gap";
+    EXPECT_GT(run.rows, 0);
+    for (int k = 0; k < run.rows; ++k) {
+      const uint32_t* src = run.pixels + (run.repeated ? 0 : static_cast<size_t>(k) * w);
+      std::copy(src, src + w, img.begin() + static_cast<ptrdiff_t>(run.y + k) * w);
+    }
+    next = run.y + run.rows;
+  }
+  EXPECT_EQ(next, h) << "runs cover every row";
+  return img;
+}
+
+AxisLine vertical(float x, float y0, float y1) { return {{x, y0}, {x, y1}, 0.75f, {0.5f, 0.5f, 0.5f, 1}, {0, 0, -1, -1}}; }
+AxisLine horizontal(float y, float x0, float x1) { return {{x0, y}, {x1, y}, 0.75f, {0.3f, 0.3f, 0.3f, 1}, {0, 0, -1, -1}}; }
+
+TEST(AxisLines, PlainBackgroundIsOneRepeatedRow) {
+  AxisLineRaster r;
+  r.draw({}, kPlate, kW, kH);
+  ASSERT_EQ(r.runs().size(), 1u);
+  EXPECT_TRUE(r.runs()[0].repeated);
+  EXPECT_EQ(r.runs()[0].rows, kH);
+  const uint32_t clear = packClear(kPlate);
+  EXPECT_TRUE(std::all_of(r.runs()[0].pixels, r.runs()[0].pixels + kW, [&](uint32_t p) { return p == clear; }));
+}
+
+TEST(AxisLines, RowsOnlyVerticalSegmentsCrossRepeat) {
+  // full-height vertical lines and two horizontal ones: the rows between are one row repeated
+  // (shared by all three stretches); only the rows the horizontal lines touch are composed
+  AxisLineRaster r;
+  std::vector<AxisLine> lines;
+  for (int i = 0; i < 8; ++i) lines.push_back(vertical(9.3f + 19.0f * i, -10, kH + 10.0f));
+  lines.push_back(horizontal(40.5f, -10, kW + 10.0f));
+  lines.push_back(horizontal(80.25f, -10, kW + 10.0f));
+  r.draw(lines, kPlate, kW, kH);
+  int composed = 0;
+  std::vector<const uint32_t*> repeated;
+  for (const RowRun& run : r.runs()) {
+    if (run.repeated) repeated.push_back(run.pixels);
+    else composed += run.rows;
+  }
+  EXPECT_EQ(repeated.size(), 3u);
+  EXPECT_TRUE(std::all_of(repeated.begin(), repeated.end(), [&](const uint32_t* p) { return p == repeated[0]; }));
+  // 1.5 px wide: rows whose centre is within 1.25 px of y = 40.5 (39..41) and of 80.25 (79..81)
+  EXPECT_EQ(composed, 6);
+  fromRuns(r, kW, kH);
+}
+
 TEST(AxisLines, MatchTheGlCapsulesToOneLevel) {
+  // (the grid has round caps inside the frame and crossings, so rows repeated where they
+  // should have been composed would show here)
   const viz::Frame f = gridFrame();
   const image::Image cpu = render(f, true), gl = render(f, false);
   const auto [worst, count] = difference(cpu, gl);

@@ -65,7 +65,7 @@ TEST(Readback, MultisampledRendererRefusesBands) {
 }
 
 TEST(Background, FillsEveryPixelWithTheClearColourAtAnySize) {
-  // the background is uploaded in 16-row bands (GlContext::fillColour): sizes that are not a
+  // the background is uploaded in 16-row bands (GlContext::uploadRows): sizes that are not a
   // multiple of the band, and a second colour after the first, must still cover every pixel
   for (const auto& [w, h] : {std::pair{70, 37}, std::pair{64, 48}, std::pair{3, 1}}) {
     Renderer r(RenderOptions{w, h, 0});
