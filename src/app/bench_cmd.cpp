@@ -173,16 +173,27 @@ void benchRender(const BenchArgs& a) {
   // repeated: this machine's speed drifts by 10 % from minute to minute
   output::X264BenchResult x264;
   TimedRun e2e{1e30, 0}, startup{1e30, 0};
-  std::vector<double> pair_ratios;  // each end-to-end run against the x264 run just before it
-  for (int rep = 0; rep < a.repeat; ++rep) {
+  // x264 alone before the first end-to-end run, between any two, and after the last: each
+  // end-to-end run is then compared with the mean of the x264 runs on either side of it, so
+  // that a drift of the machine's speed during the pair cancels to first order
+  std::vector<double> x264_fps, e2e_run_fps;
+  auto runAlone = [&] {
     const output::X264BenchResult x = alone.run();
     if (x.fps > x264.fps) x264 = x;
+    x264_fps.push_back(x.fps);
+  };
+  runAlone();
+  for (int rep = 0; rep < a.repeat; ++rep) {
     const TimedRun run = timeRender(a, frames);
     if (run.seconds < e2e.seconds) e2e = run;
-    pair_ratios.push_back(frames / run.seconds / x.fps);
+    e2e_run_fps.push_back(frames / run.seconds);
+    runAlone();
     const TimedRun one = timeRender(a, 1);
     if (one.seconds < startup.seconds) startup = one;
   }
+  std::vector<double> pair_ratios;
+  for (size_t k = 0; k < e2e_run_fps.size(); ++k)
+    pair_ratios.push_back(e2e_run_fps[k] / (0.5 * (x264_fps[k] + x264_fps[k + 1])));
 
   // anti-aliasing: analytic (the default) against 4x MSAA on the renderer's synthetic frame
   std::printf("  anti-aliasing on a synthetic %dx%d frame (3000 segments, 2000 arrows):\n", a.width, a.height);
@@ -203,9 +214,10 @@ void benchRender(const BenchArgs& a) {
               " outside the timing)\n", x264.fps, x264.cpu_percent, x264.frames);
   std::printf("  end to end = %.0f %% of x264 alone; running = %.0f %%\n", 100 * e2e_fps / x264.fps,
               100 * steady_fps / x264.fps);
-  // the machine's speed drifts: run by run, each against the x264 run beside it
+  // the machine's speed drifts: run by run, each against the x264 runs on either side of it
   std::sort(pair_ratios.begin(), pair_ratios.end());
-  std::printf("    run by run  %.0f %% median (%.0f-%.0f %% over %zu pairs)\n",
+  std::printf("    run by run  %.0f %% median (%.0f-%.0f %% over %zu runs, each against the x264 runs"
+              " before and after it)\n",
               100 * pair_ratios[pair_ratios.size() / 2], 100 * pair_ratios.front(),
               100 * pair_ratios.back(), pair_ratios.size());
 }
