@@ -161,7 +161,8 @@ void AxisLineRaster::composeRow(int y, const std::vector<int>& on_row, uint32_t*
   };
   // in a round cap each pixel has its own coverage
   auto cap = [](uint32_t& p, const Prepared& l, float along_out, float across) {
-    if (const float cov = coverage(l.grow, along_out, across); cov > 0) p = over(p, sourceOf(l.line->color, cov));
+    if (const float cov = coverage(l.grow, along_out, across); cov > 0)
+      p = over(p, sourceOf(l.line->color, cov));
   };
   for (const int i : on_row) {
     const Prepared& l = prepared_[i];
@@ -243,7 +244,8 @@ void AxisLineRaster::draw(const std::vector<AxisLine>& lines, const viz::Color& 
       for (int y = y0; y < y1; ++y) addComposedRow(appendRow(y, on_row), y);
       continue;
     }
-    auto pattern = std::find_if(patterns_.begin(), patterns_.end(), [&](const Pattern& p) { return p.lines == on_row; });
+    auto pattern = std::find_if(patterns_.begin(), patterns_.end(),
+                                [&](const Pattern& p) { return p.lines == on_row; });
     if (pattern == patterns_.end()) {
       patterns_.push_back({on_row, appendRow(y0, on_row)});
       pattern = patterns_.end() - 1;

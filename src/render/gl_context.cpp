@@ -133,7 +133,8 @@ void GlContext::uploadRows(int y, int rows, const uint32_t* pixels, bool repeate
     if (fill_band_.size() != static_cast<size_t>(width_) * kFillRows ||
         std::memcmp(fill_band_.data(), pixels, row_bytes) != 0) {
       fill_band_.resize(static_cast<size_t>(width_) * kFillRows);
-      for (int r = 0; r < kFillRows; ++r) std::memcpy(fill_band_.data() + static_cast<size_t>(r) * width_, pixels, row_bytes);
+      for (int r = 0; r < kFillRows; ++r)
+        std::memcpy(fill_band_.data() + static_cast<size_t>(r) * width_, pixels, row_bytes);
     }
     for (int y0 = y; y0 < y + rows; y0 += kFillRows)
       glTexSubImage2D(GL_TEXTURE_2D, 0, 0, y0, width_, std::min(kFillRows, y + rows - y0), GL_RGBA,

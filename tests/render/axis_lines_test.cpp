@@ -99,8 +99,12 @@ std::vector<uint32_t> fromRuns(const AxisLineRaster& r, int w, int h) {
   return img;
 }
 
-AxisLine vertical(float x, float y0, float y1) { return {{x, y0}, {x, y1}, 0.75f, {0.5f, 0.5f, 0.5f, 1}, {0, 0, -1, -1}}; }
-AxisLine horizontal(float y, float x0, float x1) { return {{x0, y}, {x1, y}, 0.75f, {0.3f, 0.3f, 0.3f, 1}, {0, 0, -1, -1}}; }
+AxisLine vertical(float x, float y0, float y1) {
+  return {{x, y0}, {x, y1}, 0.75f, {0.5f, 0.5f, 0.5f, 1}, {0, 0, -1, -1}};
+}
+AxisLine horizontal(float y, float x0, float x1) {
+  return {{x0, y}, {x1, y}, 0.75f, {0.3f, 0.3f, 0.3f, 1}, {0, 0, -1, -1}};
+}
 
 TEST(AxisLines, PlainBackgroundIsOneRepeatedRow) {
   AxisLineRaster r;
@@ -109,7 +113,8 @@ TEST(AxisLines, PlainBackgroundIsOneRepeatedRow) {
   EXPECT_TRUE(r.runs()[0].repeated);
   EXPECT_EQ(r.runs()[0].rows, kH);
   const uint32_t clear = packClear(kPlate);
-  EXPECT_TRUE(std::all_of(r.runs()[0].pixels, r.runs()[0].pixels + kW, [&](uint32_t p) { return p == clear; }));
+  const uint32_t* row = r.runs()[0].pixels;
+  EXPECT_TRUE(std::all_of(row, row + kW, [&](uint32_t p) { return p == clear; }));
 }
 
 TEST(AxisLines, RowsOnlyVerticalSegmentsCrossRepeat) {
@@ -128,7 +133,7 @@ TEST(AxisLines, RowsOnlyVerticalSegmentsCrossRepeat) {
     else composed += run.rows;
   }
   EXPECT_EQ(repeated.size(), 3u);
-  EXPECT_TRUE(std::all_of(repeated.begin(), repeated.end(), [&](const uint32_t* p) { return p == repeated[0]; }));
+  for (const uint32_t* p : repeated) EXPECT_EQ(p, repeated[0]);
   // 1.5 px wide: rows whose centre is within 1.25 px of y = 40.5 (39..41) and of 80.25 (79..81)
   EXPECT_EQ(composed, 6);
   fromRuns(r, kW, kH);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "pixel_frame.h"
+#include "render/gl_context.h"
 #include "render/renderer.h"
 
 namespace ambient::render {
@@ -93,6 +94,20 @@ TEST(Background, MatchesTheMultisampledRenderersClear) {
   f.background = {0.2f, 0.4f, 0.6f, 1};
   Renderer msaa(RenderOptions{kW, kH, 4});
   EXPECT_EQ(renderer().draw(f).rgba, msaa.draw(f).rgba);
+}
+
+TEST(Background, RowUploadsOutsideTheFramebufferAreRefused) {
+  GlContext ctx(8, 6, 0);
+  ctx.makeCurrent();
+  const std::vector<uint32_t> rows(8 * 6, 0xff00ff00u);
+  EXPECT_NO_THROW(ctx.uploadRows(0, 6, rows.data(), false));
+  EXPECT_NO_THROW(ctx.uploadRows(2, 4, rows.data(), true));
+  EXPECT_THROW(ctx.uploadRows(4, 3, rows.data(), false), RenderError);
+  EXPECT_THROW(ctx.uploadRows(-1, 2, rows.data(), true), RenderError);
+  // and the multisampled framebuffer has no texture to upload into
+  GlContext msaa(8, 6, 4);
+  msaa.makeCurrent();
+  EXPECT_THROW(msaa.uploadRows(0, 1, rows.data(), true), RenderError);
 }
 
 }  // namespace
