@@ -33,6 +33,27 @@ bool coversFrame(const viz::Panel& panel, int width, int height) {
   return box[0] <= 0 && box[1] <= 0 && box[0] + box[2] >= width && box[1] + box[3] >= height;
 }
 
+// whether two point lists are the same points, exactly
+bool samePoints(const std::vector<viz::Vec2>& a, const std::vector<viz::Vec2>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(),
+                    [](const viz::Vec2& p, const viz::Vec2& q) { return p.x == q.x && p.y == q.y; });
+}
+
+// whether `next` (the item after `poly`) hides the polygon's feather
+bool outlineHidesFeather(const viz::Polygon& poly, const viz::Item* next) {
+  // the feather reaches 0.5 px outside the boundary; an opaque solid outline along the same
+  // points covers 1 px less than its width fully (half width - 0.5 px each side), and a pixel
+  // it covers fully is its colour whatever lay below. 2.1 px leaves 0.05 px of room for
+  // rounding in the coverage.
+  const auto* line = next ? std::get_if<viz::Polyline>(next) : nullptr;
+  if (!line || !line->closed || line->dash_px > 0 || line->width_px < 2.1f) return false;
+  if (!samePoints(line->points, poly.points)) return false;
+  if (line->colors.size() == line->points.size())
+    return std::all_of(line->colors.begin(), line->colors.end(),
+                       [](const viz::Color& c) { return c.a >= 1; });
+  return line->color.a >= 1;
+}
+
 }  // namespace
 
 PanelMap::PanelMap(const viz::Panel& panel, int height) : image_height(height) {
@@ -81,12 +102,15 @@ void FrameBatch::build(const viz::Frame& frame) {
     else scissor_[2] = scissor_[3] = -1;
     // strokes the CPU can draw before any GL command: the first items over the clear colour
     bool leading = cpu_axis_lines && &panel == cleared;
-    for (const viz::Item& item : panel.items) {
+    for (size_t k = 0; k < panel.items.size(); ++k) {
+      const viz::Item& item = panel.items[k];
       const auto* p = std::get_if<viz::Polyline>(&item);
       leading = leading && p && addAxisLines(*p, map);
       if (leading) continue;
+      const viz::Item* next = k + 1 < panel.items.size() ? &panel.items[k + 1] : nullptr;
       if (p) addPolyline(*p, map);
-      else if (auto* g = std::get_if<viz::Polygon>(&item)) addPolygon(*g, map);
+      else if (auto* g = std::get_if<viz::Polygon>(&item))
+        addPolygon(*g, map, !outlineHidesFeather(*g, next));
       else if (auto* d = std::get_if<viz::Disc>(&item)) addDisc(*d, map);
       else if (auto* a = std::get_if<viz::ArrowField>(&item)) addArrows(*a, map);
       else if (auto* r = std::get_if<viz::Raster>(&item)) addRaster(*r, map);
@@ -216,7 +240,7 @@ bool FrameBatch::addAxisLines(const viz::Polyline& line, const PanelMap& map) {
   return true;
 }
 
-void FrameBatch::addPolygon(const viz::Polygon& poly, const PanelMap& map) {
+void FrameBatch::addPolygon(const viz::Polygon& poly, const PanelMap& map, bool feather) {
   scratch_.clear();
   for (const viz::Vec2& p : poly.points) scratch_.push_back(map.gl(p));
   const std::vector<int> tris = triangulate(scratch_);
@@ -231,6 +255,7 @@ void FrameBatch::addPolygon(const viz::Polygon& poly, const PanelMap& map) {
     pushColor(fills, poly.fill);
   }
   push(Pass::kFill, first, static_cast<int>(tris.size()), gl::Stencil::kWrite, ref);
+  if (!feather) return;
 
   const int edges_first = static_cast<int>(capsules.size()) / kCapsuleFloats;
   const size_t n = scratch_.size();

@@ -69,7 +69,8 @@ class FrameBatch {
   void addPanelBackground(const viz::Panel& panel);
   void addPolyline(const viz::Polyline& line, const PanelMap& map);
   bool addAxisLines(const viz::Polyline& line, const PanelMap& map);
-  void addPolygon(const viz::Polygon& poly, const PanelMap& map);
+  // feather: the 1 px anti-aliased edge, left out where an outline hides it
+  void addPolygon(const viz::Polygon& poly, const PanelMap& map, bool feather);
   void addDisc(const viz::Disc& disc, const PanelMap& map);
   void addArrows(const viz::ArrowField& field, const PanelMap& map);
   void addRaster(const viz::Raster& raster, const PanelMap& map);

@@ -78,6 +78,41 @@ TEST(Geometry, TranslucentPolygonBlendsOnceEverywhere) {
   EXPECT_LE(darkest, 128);
 }
 
+TEST(Geometry, OpaqueOutlineHidesTheFeatherItReplaces) {
+  // a slanted polygon followed by its opaque closed outline (2.5 px): the batch leaves out the
+  // polygon's feather, and the pixels are those with the feather (kept when anything else
+  // comes between the two)
+  const viz::Polygon body{{{8.3f, 6.2f}, {52.7f, 12.9f}, {44.1f, 41.6f}, {15.4f, 35.2f}},
+                         {0.2f, 0.5f, 0.9f, 0.6f}};
+  viz::Polyline outline;
+  outline.points = body.points;
+  outline.closed = true;
+  outline.color = {0.1f, 0.2f, 0.4f, 1};
+  outline.width_px = 2.5f;
+  viz::Frame hidden = pixelFrame(), kept = pixelFrame();
+  hidden.panels[0].items = {body, outline};
+  kept.panels[0].items = {body, viz::Polyline{}, outline};
+  FrameBatch a, b;
+  a.build(hidden);
+  b.build(kept);
+  EXPECT_EQ(b.capsules.size() - a.capsules.size(), body.points.size() * kCapsuleFloats);
+  EXPECT_EQ(renderer().draw(hidden).rgba, renderer().draw(kept).rgba);
+
+  // thinner, translucent or dashed outlines, or other points: the feather stays
+  for (int variant = 0; variant < 4; ++variant) {
+    viz::Polyline o = outline;
+    if (variant == 0) o.width_px = 2.0f;
+    if (variant == 1) o.color.a = 0.9f;
+    if (variant == 2) o.dash_px = 3;
+    if (variant == 3) o.points[2].x += 0.25f;
+    viz::Frame g = pixelFrame();
+    g.panels[0].items = {body, o};
+    FrameBatch c;
+    c.build(g);
+    EXPECT_EQ(c.capsules.size(), (body.points.size() + o.points.size()) * kCapsuleFloats) << variant;
+  }
+}
+
 TEST(Geometry, DiscNearTopLeftReadsBackTopLeft) {
   // world (5, 43) is 5 px from the left and 5 px from the top
   viz::Frame f = pixelFrame();
