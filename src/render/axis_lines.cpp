@@ -70,10 +70,10 @@ LineAxes axesOf(const AxisLine& l) {
 // coordinate gone wild) must not overflow the conversion
 int pixelIndex(float v) { return static_cast<int>(std::clamp(v, -2.0f, 16777216.0f)); }
 
-// distance from the pixel centre at u to the segment, along the line (0 beside it)
-float alongOutside(const LineAxes& ax, int i) {
+// distance from the centre of pixel i along the line to the segment [u0, u1] (0 beside it)
+float alongOutside(float u0, float u1, int i) {
   const float u = static_cast<float>(i) + 0.5f;
-  return std::max({ax.u0 - u, 0.0f, u - ax.u1});
+  return std::max({u0 - u, 0.0f, u - u1});
 }
 
 }  // namespace
@@ -166,20 +166,19 @@ void AxisLineRaster::composeRow(int y, const std::vector<int>& on_row, uint32_t*
   };
   for (const int i : on_row) {
     const Prepared& l = prepared_[i];
-    const LineAxes ax{l.horizontal, l.u0, l.u1, 0};
     if (l.horizontal) {
       // this row is one row across the line: its pixels run along it
       const Across& a = l.across[y - l.box.y];
       const int end = l.box.x + l.box.w;
       const int side_lo = std::clamp(l.side_lo, l.box.x, end), side_hi = std::clamp(l.side_hi, side_lo, end);
-      for (int x = l.box.x; x < side_lo; ++x) cap(row[x], l, alongOutside(ax, x), a.v);
+      for (int x = l.box.x; x < side_lo; ++x) cap(row[x], l, alongOutside(l.u0, l.u1, x), a.v);
       for (int x = side_lo; x < side_hi; ++x) side(row[x], a);
-      for (int x = side_hi; x < end; ++x) cap(row[x], l, alongOutside(ax, x), a.v);
+      for (int x = side_hi; x < end; ++x) cap(row[x], l, alongOutside(l.u0, l.u1, x), a.v);
     } else if (y >= l.side_lo && y < l.side_hi) {
       // beside a vertical segment: each column its own across
       for (int x = l.box.x; x < l.box.x + l.box.w; ++x) side(row[x], l.across[x - l.box.x]);
     } else {
-      const float out = alongOutside(ax, y);
+      const float out = alongOutside(l.u0, l.u1, y);
       for (int x = l.box.x; x < l.box.x + l.box.w; ++x) cap(row[x], l, out, l.across[x - l.box.x].v);
     }
   }

@@ -115,6 +115,18 @@ void GlContext::makeCurrent() {
 
 namespace {
 constexpr int kFillRows = 16;  // 120 KB at 1920 px: the fastest band size measured
+
+// `rows` rows of `row_bytes` each from bottom-up `src` into top-down `dst` (no GL_MESA_pack_invert)
+void copyRowsFlipped(const uint8_t* src, uint8_t* dst, int rows, size_t row_bytes) {
+  for (int y = 0; y < rows; ++y)
+    std::memcpy(dst + y * row_bytes, src + static_cast<size_t>(rows - 1 - y) * row_bytes, row_bytes);
+}
+
+// a GL error left by drawing or reading back, as a RenderError
+void checkGlError() {
+  if (GLenum err = glGetError(); err != GL_NO_ERROR)
+    throw RenderError("render: GL error " + std::to_string(err) + " during draw/read back");
+}
 }  // namespace
 
 void GlContext::uploadRows(int y, int rows, const uint32_t* pixels, bool repeated) {
@@ -165,13 +177,10 @@ void GlContext::readPixels(uint8_t* rgba) {
     glPixelStorei(GL_PACK_INVERT_MESA, GL_FALSE);
   } else {
     glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, scratch_.data());
-    const size_t row = static_cast<size_t>(width_) * 4;
-    for (int y = 0; y < height_; ++y)
-      std::memcpy(rgba + y * row, scratch_.data() + (height_ - 1 - y) * row, row);
+    copyRowsFlipped(scratch_.data(), rgba, height_, static_cast<size_t>(width_) * 4);
   }
   glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
-  if (GLenum err = glGetError(); err != GL_NO_ERROR)
-    throw RenderError("render: GL error " + std::to_string(err) + " during draw/read back");
+  checkGlError();
 }
 
 void GlContext::beginBands() {
@@ -192,16 +201,14 @@ void GlContext::readBand(int y0, int rows) {
   } else {
     if (scratch_.size() < row * rows) scratch_.resize(row * rows);
     glReadPixels(0, gl_y, width_, rows, GL_RGBA, GL_UNSIGNED_BYTE, scratch_.data());
-    for (int y = 0; y < rows; ++y)
-      std::memcpy(band_.data() + y * row, scratch_.data() + (rows - 1 - y) * row, row);
+    copyRowsFlipped(scratch_.data(), band_.data(), rows, row);
   }
 }
 
 void GlContext::finishBands() {
   if (pack_invert_) glPixelStorei(GL_PACK_INVERT_MESA, GL_FALSE);
   glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
-  if (GLenum err = glGetError(); err != GL_NO_ERROR)
-    throw RenderError("render: GL error " + std::to_string(err) + " during draw/read back");
+  checkGlError();
 }
 
 }  // namespace ambient::render
