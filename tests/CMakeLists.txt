@@ -19,7 +19,7 @@ endfunction()
 
 ambient_test_folder(unit unit ambient_viz ambient_scene ambient_sim ambient_image)
 ambient_test_folder(render render ambient_render ambient_viz ambient_image)
-ambient_test_folder(video video ambient_output ambient_image PkgConfig::LIBAV)
+ambient_test_folder(video video ambient_bench ambient_output ambient_image PkgConfig::LIBAV)
 
 include(golden/golden.cmake)
 include(cli/cli.cmake)

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_suite.h"
+
 namespace ambient::app {
 
 // what every scene-reading command shares
@@ -48,22 +50,14 @@ struct CompareArgs {
 };
 int runCompare(const CompareArgs& args);
 
-struct BenchArgs {
-  std::string what = "all";        // all | render | sweep | vortex | still
-  int frames = 300;
-  int width = 1920, height = 1080;
-  std::string scene;               // default: the default scene
-  std::string preset = "veryfast";
-  int crf = 20;
-  int repeat = 3;                  // render benchmark: runs of each kind, best kept
+enum class BenchWhat { All, Render, Still, Sweep, Vortex };
+struct BenchArgs : bench::BenchOptions {
+  BenchWhat what = BenchWhat::All;  // scene: empty = the default scene
 };
 int runBench(const BenchArgs& args);
 
-// the scene rendered by scripts/demo and benchmarked by default
+// The scene benchmarked by default: scenes/beanie_passive.toml beside the binary or one folder
+// above it (the build directory of a checkout). Throws UsageError when neither exists.
 std::string defaultScenePath();
-
-// Rows per read back band of a video frame (render::Renderer::drawInBands): 32 rows of 1080p
-// RGBA are 240 KB, which stay in the core's L2 cache from read back to conversion.
-constexpr int kVideoBandRows = 32;
 
 }  // namespace ambient::app

@@ -1,7 +1,6 @@
 #pragma once
-// Exit codes and the errors the CLI maps onto them.
-#include <stdexcept>
-#include <string>
+// Exit codes, and the errors the CLI maps onto them (the study layer's and its own).
+#include "study/errors.h"
 
 namespace ambient::app {
 
@@ -15,16 +14,7 @@ enum ExitCode : int {
   kOutputFailed = 4,    // rendering or encoding failed
 };
 
-// A bad command-line option (exit 2).
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-// The simulation stopped (non-finite state, vortex inside the body...): says when and why.
-class SimulationError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+using study::SimulationError;
+using study::UsageError;
 
 }  // namespace ambient::app

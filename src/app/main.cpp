@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <map>
 
 #include "app/allocator.h"
 #include "app/commands.h"
@@ -79,8 +80,13 @@ CLI::App* addCompare(CLI::App& app, CompareArgs& a) {
 
 CLI::App* addBench(CLI::App& app, BenchArgs& a) {
   auto* c = app.add_subcommand("bench", "Benchmarks: print timings (never part of the tests)");
+  const std::map<std::string, BenchWhat> whats = {{"all", BenchWhat::All},
+                                                  {"render", BenchWhat::Render},
+                                                  {"still", BenchWhat::Still},
+                                                  {"sweep", BenchWhat::Sweep},
+                                                  {"vortex", BenchWhat::Vortex}};
   c->add_option("what", a.what, "all | render | still | sweep | vortex")
-      ->check(CLI::IsMember({"all", "render", "still", "sweep", "vortex"}));
+      ->transform(CLI::CheckedTransformer(whats, CLI::ignore_case));
   c->add_option("--frames", a.frames, "Frames of the render benchmark (default 300)");
   c->add_option("--repeat", a.repeat, "Runs of the end-to-end and x264-alone timings; the best of each is kept, and each pair's ratio reported (default 3)")
       ->check(CLI::Range(1, 100));

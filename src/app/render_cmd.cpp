@@ -1,8 +1,5 @@
-// `ambient render`: scene -> frames -> PNG still, PNG sequence or MP4.
-//
-// Threads: the simulation thread advances the model and builds plain-data frames into a small
-// blocking queue; this thread owns the GL context and draws them; the MP4 sink encodes on its
-// own thread behind another bounded queue. Memory stays flat whatever the length.
+// `ambient render`: scene -> frames -> PNG still, PNG sequence or MP4, through the study
+// layer's pipeline (study/pipeline.h), with a progress bar, signals and thread priorities.
 #include <algorithm>
 #include <cstdlib>
 #include <exception>
@@ -11,21 +8,18 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
-#include "app/animation.h"
 #include "app/commands.h"
 #include "app/errors.h"
-#include "app/figure.h"
-#include "app/output_path.h"
 #include "app/progress.h"
 #include "app/signals.h"
-#include "app/sweep_animation.h"
-#include "output/bounded_queue.h"
-#include "output/mp4_sink.h"
-#include "output/png_sink.h"
-#include "render/renderer.h"
 #include "scene/load_scene.h"
+#include "study/animation.h"
+#include "study/figure.h"
+#include "study/pipeline.h"
+#include "study/sweep_animation.h"
 
 namespace ambient::app {
+using namespace ambient::study;
 namespace {
 
 enum class OutputKind { Still, Sequence, Video };
@@ -80,16 +74,6 @@ std::pair<int, int> frameRange(const std::string& text, int frames) {
   }
 }
 
-// one picture into a PNG file (its directory created if needed)
-void writeStill(const viz::Frame& frame, int msaa, const std::string& path) {
-  render::Renderer renderer({frame.width, frame.height, msaa});
-  const image::Image image = renderer.draw(frame);
-  makeParentDirectories(path);
-  auto sink = output::makePngSink(path);
-  sink->write(image, 0);
-  sink->finish();
-}
-
 // a [figure] scene's still: plots and snapshots at the figure's size (--width rescales the dpi)
 void renderFigure(const scene::SceneDocument& doc, scene::SceneSpec spec, const RenderArgs& args) {
   scene::FigureSpec& fig = spec.figure;
@@ -113,100 +97,33 @@ void renderStill(const scene::SceneSpec& spec, const RenderArgs& args) {
 // (without privileges it cannot be raised again); best effort
 void yieldToEncoder() { setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 5); }
 
-struct Queued {
-  int index;
-  viz::Frame frame;
-};
-
-// Frames [first, last) of `total` (--frames) through the pipeline: frameAt(i) runs on the
-// simulation thread with i increasing from `first`, the images go to a video or sequence sink.
+// Frames [first, last) of `total` (--frames) through the pipeline (study/pipeline.h), with a
+// progress bar, stopping on a signal.
 int renderFrames(const scene::SceneSpec& spec, const RenderArgs& args, OutputKind kind, int total,
                  const std::function<viz::Frame(int)>& frameAt) {
   const auto [first, last] = frameRange(args.frames, total);
-  const int w = spec.render.width, h = spec.render.height;
-
   // while x264 keeps both cores busy, llvmpipe rasterizing on this thread (no rasterizer
   // threads to hand work to) costs the least CPU; a user's LP_NUM_THREADS still wins
   if (kind == OutputKind::Video && spec.render.msaa == 0) setenv("LP_NUM_THREADS", "0", 0);
-  render::Renderer renderer({w, h, spec.render.msaa});
 
-  std::unique_ptr<output::FrameSink> sink;
-  output::Mp4Sink* video = nullptr;  // the sink when it takes frames in bands
-  if (kind == OutputKind::Video) {
-    output::Mp4Options o;
-    o.width = w;
-    o.height = h;
-    o.fps = static_cast<int>(std::lround(spec.render.fps));
-    o.crf = spec.render.crf;
-    o.preset = spec.render.preset;
-    makeParentDirectories(args.output);
-    auto mp4 = output::makeMp4Sink(args.output, o);
-    if (spec.render.msaa == 0) video = mp4.get();  // banded read back is single-sampled only
-    sink = std::move(mp4);
-  } else {
-    const auto level = spec.render.png == "small" ? image::PngLevel::Small : image::PngLevel::Fast;
-    sink = output::makePngSequenceSink(args.output, level, 2);
-  }
-
-  // the encoder thread's libx264 calls are the video's serial path (x264's lookahead runs
-  // there); drawing and simulating have slack, so they yield the cores to it when contended.
-  // x264 started its threads in the sink's constructor, so they keep the normal priority
-  if (kind == OutputKind::Video) yieldToEncoder();
-
-  // the simulation thread: frames in order into a bounded queue, stopping on a signal
-  output::BoundedQueue<Queued> queue(4);
-  std::exception_ptr sim_error;
-  std::thread producer([&] {
-    try {
-      if (kind == OutputKind::Video) yieldToEncoder();
-      for (int i = first; i < last && !stopRequested(); ++i)
-        if (!queue.push({i, frameAt(i)})) break;
-    } catch (...) {
-      sim_error = std::current_exception();
-    }
-    queue.close();
-  });
-
-  // this thread: draw and hand each image to the sink
+  study::PipelineJob job;
+  job.output = kind == OutputKind::Video ? study::FrameOutput::Video : study::FrameOutput::Sequence;
+  job.path = args.output;
+  job.first = first;
+  job.last = last;
+  job.frameAt = frameAt;
   Progress progress("rendering", last - first, args.quiet);
-  int written = 0;
-  try {
-    while (auto item = queue.pop()) {
-      const int index = kind == OutputKind::Video ? item->index - first : item->index;
-      if (video) {
-        // each band of rows converted to yuv420p while it is in cache
-        video->beginFrame(index);
-        renderer.drawInBands(item->frame, kVideoBandRows, [video](const uint8_t* rgba, int y0, int rows) {
-          video->writeRows(rgba, y0, rows);
-        });
-        video->endFrame();
-      } else {
-        // draw into a buffer the sink has finished with and hand it over without a copy
-        image::Image img = sink->spare();
-        renderer.draw(item->frame, img);
-        sink->submit(std::move(img), index);
-      }
-      progress.update(++written);
-    }
-  } catch (...) {
-    queue.cancel();
-    producer.join();
-    sink->abort();
-    throw;
-  }
-  producer.join();
+  study::PipelineHooks hooks;
+  hooks.stop = [] { return stopRequested(); };
+  hooks.progress = [&](long written) { progress.update(written); };
+  // the encoder thread's libx264 calls are the video's serial path (x264's lookahead runs
+  // there); drawing and simulating have slack, so they yield the cores to it when contended
+  hooks.tune_thread = yieldToEncoder;
+  const study::PipelineResult r = study::runPipeline(spec.render, job, hooks);
   progress.finish();
-  if (sim_error) {
-    sink->abort();
-    std::rethrow_exception(sim_error);
-  }
-  if (written == 0) {
-    sink->abort();
-    return stopRequested() ? 128 + stopSignal() : kOk;
-  }
-  sink->finish();
-  if (stopRequested()) {
-    note(false, "interrupted: " + args.output + " holds the first " + std::to_string(written) +
+  if (r.written == 0) return r.stopped ? 128 + stopSignal() : kOk;
+  if (r.stopped) {
+    note(false, "interrupted: " + args.output + " holds the first " + std::to_string(r.written) +
                     " of " + std::to_string(last - first) + " frames");
     return 128 + stopSignal();
   }
@@ -230,7 +147,14 @@ int renderSweep(const scene::SceneDocument& doc, const scene::SceneSpec& spec, c
   if (!args.data.empty()) throw UsageError("--data writes a figure's data: render the [figure] without --sweep");
   if (kind == OutputKind::Still && !args.frames.empty())
     throw UsageError("--frames applies to videos and PNG sequences, not a .png still");
-  SweepAnimation sweep(doc, overridesFor(args), spec, args.quiet);
+  std::unique_ptr<SweepAnimation> sweep_ptr;
+  {
+    Progress progress("sweep", static_cast<long>(spec.sweep.values.size()), args.quiet);
+    sweep_ptr = std::make_unique<SweepAnimation>(doc, overridesFor(args), spec,
+                                                 [&](long done, long) { progress.update(done); });
+    progress.finish();
+  }
+  SweepAnimation& sweep = *sweep_ptr;
   if (kind != OutputKind::Still)
     return renderFrames(spec, args, kind, sweep.frames(), [&](int i) { return sweep.frameAt(i); });
   // a still: the last frame, the whole curve beside the last value's run at t_end

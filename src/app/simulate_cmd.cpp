@@ -3,13 +3,14 @@
 #include <cstdio>
 
 #include "app/commands.h"
-#include "app/csv_writer.h"
 #include "app/errors.h"
-#include "app/metric.h"
-#include "app/simulate_tables.h"
 #include "scene/load_scene.h"
+#include "study/csv_writer.h"
+#include "study/metric.h"
+#include "study/simulate_tables.h"
 
 namespace ambient::app {
+using namespace ambient::study;
 namespace {
 
 void printMetric(const scene::SceneSpec& spec, const std::string& csv) {

@@ -3,14 +3,15 @@
 #include <mutex>
 
 #include "app/commands.h"
-#include "app/csv_writer.h"
 #include "app/errors.h"
-#include "app/metric.h"
 #include "app/progress.h"
 #include "scene/load_scene.h"
 #include "sim/parallel.h"
+#include "study/csv_writer.h"
+#include "study/metric.h"
 
 namespace ambient::app {
+using namespace ambient::study;
 int runSweep(const SweepArgs& args) {
   const scene::SceneDocument doc(args.scene);
   const scene::SceneSpec base = doc.spec(args.sets);

@@ -22,7 +22,7 @@ extern "C" {
 
 #include "image/compare.h"
 #include "output/mp4_sink.h"
-#include "output/x264_bench.h"
+#include "bench/x264_bench.h"
 #include "video_decode.h"
 
 namespace fs = std::filesystem;

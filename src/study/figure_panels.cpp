@@ -1,16 +1,16 @@
 // Figure panels: the runs behind each panel, time series and sweep plots.
-#include "app/figure_panels.h"
+#include "study/figure_panels.h"
 
 #include <cmath>
 
-#include "app/csv_writer.h"
-#include "app/errors.h"
-#include "app/metric.h"
-#include "app/run_sampler.h"
+#include "study/csv_writer.h"
+#include "study/errors.h"
+#include "study/metric.h"
+#include "study/run_sampler.h"
 #include "sim/parallel.h"
 #include "viz/style.h"
 
-namespace ambient::app {
+namespace ambient::study {
 namespace {
 
 // "J_LT1" -> "J_{LT}" (one beanie) or "J_{LT,1}"; "theta2" -> "θ_2"
@@ -192,4 +192,4 @@ PanelPlot sweepPlot(const SweepPlotContext& ctx, const std::vector<std::vector<d
   return out;
 }
 
-}  // namespace ambient::app
+}  // namespace ambient::study

@@ -4,9 +4,9 @@
 #include <string>
 #include <system_error>
 
-#include "app/errors.h"
+#include "study/errors.h"
 
-namespace ambient::app {
+namespace ambient::study {
 
 // Creates the directories above the file `path` (nothing for a bare file name). Throws
 // UsageError naming the directory when it cannot be created.
@@ -18,4 +18,4 @@ inline void makeParentDirectories(const std::string& path) {
   if (ec) throw UsageError("cannot create the directory " + parent.string() + " for " + path + ": " + ec.message());
 }
 
-}  // namespace ambient::app
+}  // namespace ambient::study

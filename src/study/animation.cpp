@@ -1,13 +1,13 @@
 // The animations of the two systems: which run, which view, and how a sample reaches the view.
-#include "app/animation.h"
+#include "study/animation.h"
 
-#include "app/grid_animation.h"
+#include "study/grid_animation.h"
 #include "sim/beanie_system.h"
 #include "sim/vortex_system.h"
 #include "viz/beanie_view.h"
 #include "viz/vortex_view.h"
 
-namespace ambient::app {
+namespace ambient::study {
 namespace {
 
 struct BeanieSystem {
@@ -46,4 +46,4 @@ std::unique_ptr<Animation> makeAnimation(const scene::SceneSpec& spec, const Tim
   return std::make_unique<GridAnimation<BeanieSystem>>(spec, timeline, width, height);
 }
 
-}  // namespace ambient::app
+}  // namespace ambient::study

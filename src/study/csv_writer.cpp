@@ -1,13 +1,13 @@
 // CSV output through a temporary file.
-#include "app/csv_writer.h"
+#include "study/csv_writer.h"
 
 #include <cerrno>
 #include <cstring>
 
-#include "app/errors.h"
-#include "app/output_path.h"
+#include "study/errors.h"
+#include "study/output_path.h"
 
-namespace ambient::app {
+namespace ambient::study {
 
 std::string formatNumber(double x) {
   char buf[40];
@@ -48,4 +48,4 @@ void CsvWriter::commit() {
   temp_.commit();
 }
 
-}  // namespace ambient::app
+}  // namespace ambient::study

@@ -4,11 +4,11 @@
 // thread and hands the frames to the renderer.
 #include <memory>
 
-#include "app/timeline.h"
+#include "study/timeline.h"
 #include "scene/scene_spec.h"
 #include "viz/frame.h"
 
-namespace ambient::app {
+namespace ambient::study {
 
 class Animation {
  public:
@@ -27,4 +27,4 @@ class Animation {
 std::unique_ptr<Animation> makeAnimation(const scene::SceneSpec& spec, const Timeline& timeline,
                                          int width, int height);
 
-}  // namespace ambient::app
+}  // namespace ambient::study

@@ -8,7 +8,7 @@
 
 #include "image/atomic_file.h"
 
-namespace ambient::app {
+namespace ambient::study {
 
 class CsvWriter {
  public:
@@ -28,4 +28,4 @@ class CsvWriter {
 
 std::string formatNumber(double x);
 
-}  // namespace ambient::app
+}  // namespace ambient::study

@@ -7,7 +7,7 @@
 #include "scene/load_scene.h"
 #include "scene/scene_spec.h"
 
-namespace ambient::app {
+namespace ambient::study {
 
 std::vector<std::string> metricColumns(const scene::SceneSpec& spec);
 // The scene at one sweep value: `sets` then parameter=value. A bad parameter key is reported
@@ -18,4 +18,4 @@ scene::SceneSpec sweepPointSpec(const scene::SceneDocument& doc, std::vector<std
 // Runs the point. Throws SimulationError naming the scene and the failure.
 std::vector<double> evaluateMetric(const scene::SceneSpec& spec);
 
-}  // namespace ambient::app
+}  // namespace ambient::study

@@ -7,7 +7,7 @@
 #include "scene/load_scene.h"
 #include "viz/frame.h"
 
-namespace ambient::app {
+namespace ambient::study {
 
 // one plotted point: which panel, which series, and its coordinates
 struct FigureRow {
@@ -25,4 +25,4 @@ viz::Frame buildFigure(const scene::SceneDocument& doc, const std::vector<std::s
 // panel, series, x, y rows through a temporary file
 void writeFigureData(const std::string& path, const std::vector<FigureRow>& rows);
 
-}  // namespace ambient::app
+}  // namespace ambient::study

@@ -1,5 +1,5 @@
 // libx264 alone on pre-converted frames: see x264_bench.h.
-#include "output/x264_bench.h"
+#include "bench/x264_bench.h"
 
 #include <sys/resource.h>
 

@@ -9,7 +9,7 @@
 #include "scene/load_scene.h"
 #include "viz/plot.h"
 
-namespace ambient::app {
+namespace ambient::study {
 
 struct PanelContext {
   const scene::SceneDocument& doc;
@@ -61,4 +61,4 @@ struct SweepPlotContext {
 // results.size() sweep values), the marks panel.marks names and the ω_nat..ω_mod band.
 PanelPlot sweepPlot(const SweepPlotContext& ctx, const std::vector<std::vector<double>>& results);
 
-}  // namespace ambient::app
+}  // namespace ambient::study

@@ -1,5 +1,5 @@
 // The reference frequency sweep (thesis Figs 3.5/3.6), timed.
-#include "sim/beanie_bench.h"
+#include "bench/beanie_bench.h"
 
 #include <chrono>
 

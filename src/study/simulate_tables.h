@@ -5,9 +5,9 @@
 
 #include "scene/scene_spec.h"
 
-namespace ambient::app {
+namespace ambient::study {
 
 void writeTables(const scene::SceneSpec& spec, double every, const std::string& path,
                  const std::string& vortices_path, const std::string& ejections_path);
 
-}  // namespace ambient::app
+}  // namespace ambient::study

@@ -1,5 +1,5 @@
 // The sweep animation: every value's metric first, then each value's run beside the curve.
-#include "app/sweep_animation.h"
+#include "study/sweep_animation.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,16 +7,15 @@
 #include <mutex>
 #include <utility>
 
-#include "app/csv_writer.h"
-#include "app/errors.h"
-#include "app/figure_panels.h"
-#include "app/metric.h"
-#include "app/progress.h"
+#include "study/csv_writer.h"
+#include "study/errors.h"
+#include "study/figure_panels.h"
+#include "study/metric.h"
 #include "sim/parallel.h"
 #include "viz/plot_text.h"
 #include "viz/style.h"
 
-namespace ambient::app {
+namespace ambient::study {
 namespace {
 
 // the curve's text and lines are ~2.4× the run's (a plot's 9 pt ticks read like 20 px at 1080p)
@@ -74,7 +73,8 @@ std::string caption(const scene::SweepSpec& sweep, double value) {
 }  // namespace
 
 SweepAnimation::SweepAnimation(const scene::SceneDocument& doc, const std::vector<std::string>& sets,
-                               const scene::SceneSpec& spec, bool quiet)
+                               const scene::SceneSpec& spec,
+                               const std::function<void(long, long)>& on_progress)
     : base_(spec) {
   if (!spec.sweep.present) throw UsageError(spec.path + " has no [sweep] section");
   // every value's scene, validated before any work, drawn at the base scene's (even) size
@@ -89,15 +89,13 @@ SweepAnimation::SweepAnimation(const scene::SceneDocument& doc, const std::vecto
 
   // the metric of every value, in parallel
   results_.resize(points_.size());
-  Progress progress("sweep", static_cast<long>(points_.size()), quiet);
   std::mutex progress_mutex;
   sim::parallelFor(
       static_cast<int>(points_.size()), 0, [&](int i) { results_[i] = evaluateMetric(points_[i]); },
       [&](int done, int) {
         std::lock_guard lock(progress_mutex);
-        progress.update(done);
+        if (on_progress) on_progress(done, static_cast<long>(points_.size()));
       });
-  progress.finish();
 
   // axes fixed over the whole sweep; the whole curve drawn invisibly under every frame so that
   // the legend keeps the corner that suits the complete sweep
@@ -189,4 +187,4 @@ void SweepAnimation::addCurve(viz::Frame& f, int k) const {
   viz::drawPlot(f, {x0, std::round(0.5f * (h - box_h)), right_w, box_h}, plot, plot_pt_);
 }
 
-}  // namespace ambient::app
+}  // namespace ambient::study

@@ -6,7 +6,7 @@
 
 #include "scene/scene_spec.h"
 
-namespace ambient::app {
+namespace ambient::study {
 
 struct Timeline {
   double t_end = 0;     // s, simulated
@@ -28,4 +28,4 @@ struct Timeline {
   double sampleInterval() const { return t_end / ((frames - 1) * static_cast<double>(substeps)); }
 };
 
-}  // namespace ambient::app
+}  // namespace ambient::study

@@ -1,5 +1,5 @@
 // Vortex benchmarks: the O(N²) velocity kernel and the thesis' PD run.
-#include "sim/vortex_bench.h"
+#include "bench/vortex_bench.h"
 
 #include <chrono>
 #include <cmath>

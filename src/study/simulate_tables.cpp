@@ -2,12 +2,12 @@
 #include <cmath>
 #include <optional>
 
-#include "app/csv_writer.h"
-#include "app/errors.h"
-#include "app/run_sampler.h"
-#include "app/simulate_tables.h"
+#include "study/csv_writer.h"
+#include "study/errors.h"
+#include "study/run_sampler.h"
+#include "study/simulate_tables.h"
 
-namespace ambient::app {
+namespace ambient::study {
 
 void writeTables(const scene::SceneSpec& spec, double every, const std::string& path,
                  const std::string& vortices_path, const std::string& ejections_path) {
@@ -41,4 +41,4 @@ void writeTables(const scene::SceneSpec& spec, double every, const std::string& 
   out.commit();
 }
 
-}  // namespace ambient::app
+}  // namespace ambient::study

@@ -1,15 +1,15 @@
 // Figure composition: one plot per [[figure.panel]], laid out on a grid.
-#include "app/figure.h"
+#include "study/figure.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "app/csv_writer.h"
-#include "app/figure_panels.h"
+#include "study/csv_writer.h"
+#include "study/figure_panels.h"
 #include "viz/figure_layout.h"
 #include "viz/style.h"
 
-namespace ambient::app {
+namespace ambient::study {
 
 viz::Frame buildFigure(const scene::SceneDocument& doc, const std::vector<std::string>& sets,
                        const scene::SceneSpec& spec, std::vector<FigureRow>* data) {
@@ -54,4 +54,4 @@ void writeFigureData(const std::string& path, const std::vector<FigureRow>& rows
   out.commit();
 }
 
-}  // namespace ambient::app
+}  // namespace ambient::study

@@ -1,5 +1,5 @@
 // The renderer benchmark behind `ambient bench`.
-#include "render/render_bench.h"
+#include "bench/render_bench.h"
 
 #include <chrono>
 #include <cmath>

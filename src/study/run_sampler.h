@@ -8,7 +8,7 @@
 #include "scene/scene_spec.h"
 #include "sim/vortex_system.h"
 
-namespace ambient::app {
+namespace ambient::study {
 
 class RunSampler {
  public:
@@ -31,4 +31,4 @@ const sim::VortexRun* vortexRunOf(const RunSampler& sampler);
 // n + 1 evenly spaced times from t0 to t1 (t1 exact)
 std::vector<double> sampleTimes(double t0, double t1, long n);
 
-}  // namespace ambient::app
+}  // namespace ambient::study

@@ -3,15 +3,15 @@
 #include <cmath>
 #include <memory>
 
-#include "app/errors.h"
-#include "app/figure_panels.h"
-#include "app/run_sampler.h"
+#include "study/errors.h"
+#include "study/figure_panels.h"
+#include "study/run_sampler.h"
 #include "sim/parallel.h"
 #include "sim/vortex_system.h"
 #include "viz/style.h"
 #include "viz/vortex_view.h"
 
-namespace ambient::app {
+namespace ambient::study {
 namespace {
 
 constexpr long kSamples = 2000;  // intervals per path
@@ -189,4 +189,4 @@ PanelPlot snapshotPanel(const PanelContext& ctx) {
   return out;
 }
 
-}  // namespace ambient::app
+}  // namespace ambient::study

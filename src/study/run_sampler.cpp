@@ -1,12 +1,12 @@
 // Run samplers for the beanie and vortex systems.
-#include "app/run_sampler.h"
+#include "study/run_sampler.h"
 
 #include <cmath>
 
-#include "app/errors.h"
+#include "study/errors.h"
 #include "sim/beanie_system.h"
 
-namespace ambient::app {
+namespace ambient::study {
 namespace {
 
 class BeanieSampler : public RunSampler {
@@ -95,4 +95,4 @@ std::vector<double> sampleTimes(double t0, double t1, long n) {
   return t;
 }
 
-}  // namespace ambient::app
+}  // namespace ambient::study

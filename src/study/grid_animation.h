@@ -6,10 +6,10 @@
 #include <algorithm>
 #include <memory>
 
-#include "app/animation.h"
-#include "app/errors.h"
+#include "study/animation.h"
+#include "study/errors.h"
 
-namespace ambient::app {
+namespace ambient::study {
 
 template <class System>
 class GridAnimation : public Animation {
@@ -73,4 +73,4 @@ class GridAnimation : public Animation {
   double last_t_ = -1;
 };
 
-}  // namespace ambient::app
+}  // namespace ambient::study

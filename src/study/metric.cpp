@@ -1,11 +1,11 @@
 // Metrics of a scene point: mean forward speed (Figs 3.5, 3.6) or asymptotic headings (Fig 4.3).
-#include "app/metric.h"
+#include "study/metric.h"
 
-#include "app/csv_writer.h"
-#include "app/errors.h"
+#include "study/csv_writer.h"
+#include "study/errors.h"
 #include "sim/beanie_metrics.h"
 
-namespace ambient::app {
+namespace ambient::study {
 
 scene::SceneSpec sweepPointSpec(const scene::SceneDocument& doc, std::vector<std::string> sets,
                                 const scene::SweepSpec& sweep, double value) {
@@ -48,4 +48,4 @@ std::vector<double> evaluateMetric(const scene::SceneSpec& spec) {
   return out;
 }
 
-}  // namespace ambient::app
+}  // namespace ambient::study

@@ -6,27 +6,30 @@
 // larger red marker, on axes fixed over the whole sweep from the first frame, with the
 // ω_nat/ω_mod marks and band when the parameter is platform.omega. Every metric value is
 // computed first; frames are then built on the fly (one run in memory at a time).
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "app/animation.h"
-#include "app/timeline.h"
+#include "study/animation.h"
+#include "study/timeline.h"
 #include "scene/load_scene.h"
 #include "viz/frame.h"
 #include "viz/plot.h"
 
-namespace ambient::app {
+namespace ambient::study {
 
 class SweepAnimation {
  public:
   // Builds every value's scene from `doc` with `sets` then "<parameter>=<value>" (a bad value is
   // reported at the [sweep] entry: SceneError), drawing at spec.render's size, and evaluates the
-  // metric of every value in parallel (a progress bar on stderr unless `quiet`). The curve's axes
+  // metric of every value in parallel (`on_progress(done, total)` after each, serialized; may
+  // be empty). The curve's axes
   // follow the first sweep panel of a [figure] if there is one. Throws UsageError when `spec`
   // has no [sweep], SimulationError when a run fails.
   SweepAnimation(const scene::SceneDocument& doc, const std::vector<std::string>& sets,
-                 const scene::SceneSpec& spec, bool quiet);
+                 const scene::SceneSpec& spec,
+                 const std::function<void(long, long)>& on_progress);
   ~SweepAnimation();
 
   // Frames per value: max(2, round(sweep_seconds · fps)), the first at t = 0 and the last at
@@ -56,4 +59,4 @@ class SweepAnimation {
   std::unique_ptr<Animation> anim_;
 };
 
-}  // namespace ambient::app
+}  // namespace ambient::study
