@@ -19,6 +19,8 @@ endfunction()
 
 ambient_test_folder(unit unit ambient_viz ambient_scene ambient_sim ambient_image)
 ambient_test_folder(render render ambient_render ambient_viz ambient_image)
+# the study layer without the CLI: systems, animations, the pipeline, the bench stages
+ambient_test_folder(study study ambient_bench ambient_study ambient_image)
 ambient_test_folder(video video ambient_bench ambient_output ambient_image PkgConfig::LIBAV)
 
 include(golden/golden.cmake)

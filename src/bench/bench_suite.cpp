@@ -23,12 +23,12 @@
 #include "render/renderer.h"
 #include "scene/load_scene.h"
 #include "bench/beanie_bench.h"
-#include "sim/beanie_system.h"
 #include "bench/vortex_bench.h"
 #include "sim/vortex_system.h"
 #include "study/animation.h"
 #include "study/errors.h"
 #include "study/pipeline.h"
+#include "study/system.h"
 #include "viz/vortex_view.h"
 
 extern char** environ;
@@ -54,10 +54,7 @@ void benchStages(const BenchOptions& a, const scene::SceneSpec& spec, output::X2
   const int n = std::min(a.frames, tl.frames);
   // simulate alone: the same sample grid the animation walks
   auto t0 = Clock::now();
-  {
-    sim::BeanieRun run(spec.beanie, spec.simulate.integrator());
-    for (long k = 0; k <= static_cast<long>(n - 1) * tl.substeps; ++k) run.advanceTo(tl.sampleTime(k));
-  }
+  simulateFrames(spec, tl, n);
   const double sim_ms = msSince(t0) / n;
   // simulate + build frames
   auto anim = makeAnimation(spec, tl, spec.render.width, spec.render.height);
@@ -148,6 +145,14 @@ TimedRun timeRender(const BenchOptions& a, const RenderVideo& render, int frames
 }
 
 }  // namespace
+
+long simulateFrames(const scene::SceneSpec& spec, const Timeline& tl, int frames) {
+  // the scene's own system (a vortex scene runs the vortex model, not an empty beanie run)
+  const auto run = systemOf(spec).run(spec);
+  for (long k = 0; k <= static_cast<long>(frames - 1) * tl.substeps; ++k)
+    advanceOrThrow(*run, tl.sampleTime(k), spec.path);
+  return run->rhsEvaluations();
+}
 
 void benchRender(const BenchOptions& a, const RenderVideo& render) {
   const std::string scene = a.scene;
@@ -250,7 +255,8 @@ void benchVortex() {
   std::printf("vortex: 50-ejection PD run (thesis gains, rtol 1e-8): %.3f s\n", sim::benchmarkPdRun());
   // a 1080p flow-field frame with a 60×34 arrow grid around a cylinder and 40 vortices
   scene::SceneSpec spec;
-  spec.system = scene::SystemKind::Vortex;
+  spec.system = "vortex";
+  spec.model = sim::VortexSystemSpec{};
   spec.view.arrows_x = 60;
   spec.view.arrows_y = 34;
   spec.view.overlay = false;
@@ -262,8 +268,8 @@ void benchVortex() {
     y.push_back((i % 2 ? 0.3 : -0.3));
     k.push_back(i % 2 ? -0.5 : 0.5);
   }
-  const sim::VortexState s(spec.vortex.body, {0, 0}, 0, {0.1, 0}, x, y, k);
-  viz::VortexView view(spec, 1920, 1080);
+  const sim::VortexState s(spec.vortex().body, {0, 0}, 0, {0.1, 0}, x, y, k);
+  viz::VortexView view(spec.view, spec.vortex().ejection, spec.title, spec.render.scale, 1920, 1080);
   setenv("LP_NUM_THREADS", "0", 0);  // as a video render: rasterize on this thread
   render::Renderer renderer({1920, 1080, 0});
   image::Image img;

@@ -9,6 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "scene/scene_spec.h"
+#include "study/timeline.h"
+
 namespace ambient::bench {
 
 struct BenchOptions {
@@ -24,6 +27,11 @@ struct BenchOptions {
 // `sets` into the MP4 file `output`, as a user's render does it (threads, queues, encoder).
 using RenderVideo = std::function<void(const std::string& scene, const std::vector<std::string>& sets,
                                        const std::string& output, int frames)>;
+
+// The "simulate" stage: the scene's system run over the trail grid of the first `frames`
+// frames, as the animation walks it. Returns its right-hand-side evaluations; throws
+// SimulationError when the run fails.
+long simulateFrames(const scene::SceneSpec& spec, const study::Timeline& tl, int frames);
 
 // stage costs one at a time, then `render` end to end against libx264 alone, interleaved
 void benchRender(const BenchOptions& o, const RenderVideo& render);

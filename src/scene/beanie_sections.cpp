@@ -33,7 +33,7 @@ void readBeanie(Section& s, sim::BeanieParams& p, sim::BeanieStart& q) {
 }  // namespace
 
 void readBeanieSystem(Section& top, SceneSpec& spec) {
-  sim::BeanieSystemSpec& bs = spec.beanie;
+  sim::BeanieSystemSpec& bs = spec.beanie();
 
   // [[beanie]]: at least one
   std::vector<Section> beanies = top.tables("beanie");

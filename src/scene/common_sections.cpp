@@ -1,23 +1,41 @@
 // [scene], [simulate], [render], [view]: the sections every system shares.
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <utility>
 
 #include "scene/sections.h"
+#include "scene/system_sections.h"
 
 namespace ambient::scene {
+namespace {
+
+// the name of each Layer in [view] layers
+std::optional<Layer> layerNamed(const std::string& name) {
+  static const std::pair<const char*, Layer> kNames[] = {
+      {"platform", Layer::Platform}, {"trail", Layer::Trail},       {"ghosts", Layer::Ghosts},
+      {"beanie", Layer::Beanie},     {"flow", Layer::Flow},         {"streamlines", Layer::Streamlines},
+      {"trails", Layer::Trails},     {"vortices", Layer::Vortices}, {"body", Layer::Body},
+      {"path", Layer::Path},         {"colorbar", Layer::Colorbar}, {"overlay", Layer::Overlay}};
+  for (const auto& [n, l] : kNames)
+    if (name == n) return l;
+  return std::nullopt;
+}
+
+}  // namespace
 
 void readScene(Section& top, SceneSpec& spec) {
   // [scene] picks the system, which decides the other sections
   Section s = top.table("scene");
-  if (!s.present()) throw SceneError(top.where("scene") + ": missing [scene] section (with system = \"beanie\" or \"vortex\")");
+  const std::vector<std::string> names = systemNames();
+  std::string list;
+  for (const std::string& n : names) list += (list.empty() ? "system = \"" : " or \"") + n + "\"";
+  if (!s.present()) throw SceneError(top.where("scene") + ": missing [scene] section (with " + list + ")");
   spec.title = s.text("title", "");
   s.known({"description"});
-  const std::string system = s.choice("system", "beanie", {"beanie", "vortex"});
+  spec.system = s.choice("system", "beanie", names);
   s.finish();
-  spec.system = system == "vortex" ? SystemKind::Vortex : SystemKind::Beanie;
-
-  if (spec.system == SystemKind::Beanie) readBeanieSystem(top, spec);
-  else readVortexSystem(top, spec);
+  system(spec).read(top, spec);
   readSimulate(top, spec);
   readRender(top, spec);
   readView(top, spec);
@@ -50,7 +68,7 @@ void readRender(Section& top, SceneSpec& spec) {
                       {"ultrafast", "superfast", "veryfast", "faster", "fast", "medium", "slow",
                        "slower", "veryslow"});
   r.msaa = s.integer("msaa", r.msaa, 0, 16);
-  r.png = s.choice("png", r.png, {"fast", "small"});
+  r.png = s.choice("png", "fast", {"fast", "small"}) == "small" ? PngLevel::Small : PngLevel::Fast;
   r.scale = s.number("scale", r.scale, Range::Positive);
   r.sweep_seconds = s.number("sweep_seconds", r.sweep_seconds, Range::Positive);
   s.finish();
@@ -59,22 +77,24 @@ void readRender(Section& top, SceneSpec& spec) {
 void readView(Section& top, SceneSpec& spec) {
   Section s = top.table("view");
   ViewSpec& v = spec.view;
-  v.frame = s.choice("frame", v.frame, {"world", "platform", "body"});
-  v.camera = s.choice("camera", v.camera, {"fit", "follow", "fixed"});
+  const std::string frame = s.choice("frame", "world", {"world", "platform", "body"});
+  v.frame = frame == "platform" ? ViewFrame::Platform : frame == "body" ? ViewFrame::Body : ViewFrame::World;
+  const std::string camera = s.choice("camera", "fit", {"fit", "follow", "fixed"});
+  v.camera.mode = camera == "follow" ? CameraMode::Follow : camera == "fixed" ? CameraMode::Fixed : CameraMode::Fit;
   if (s.has("center")) {
     const std::vector<double> c = s.numbers("center", 2, 2);
-    v.center_x = c[0];
-    v.center_y = c[1];
+    v.camera.center_x = c[0];
+    v.camera.center_y = c[1];
   }
-  v.span = s.number("span", v.span, Range::NonNegative);
-  v.layers = s.texts("layers");
-  const std::vector<std::string> allowed =
-      spec.system == SystemKind::Beanie
-          ? std::vector<std::string>{"platform", "trail", "ghosts", "beanie", "overlay"}
-          : std::vector<std::string>{"flow", "streamlines", "trails", "vortices", "body", "path",
-                                     "colorbar", "overlay"};
-  for (const std::string& layer : v.layers) {
-    if (std::find(allowed.begin(), allowed.end(), layer) != allowed.end()) continue;
+  v.camera.span = s.number("span", v.camera.span, Range::NonNegative);
+  const std::vector<std::string> layers = s.texts("layers");
+  const std::vector<std::string>& allowed = system(spec).layers;
+  v.layers.listed = !layers.empty();
+  for (const std::string& layer : layers) {
+    if (std::find(allowed.begin(), allowed.end(), layer) != allowed.end()) {
+      if (const std::optional<Layer> l = layerNamed(layer)) v.layers.set(*l);
+      continue;
+    }
     const std::string hint = suggestKey(layer, allowed);
     std::string list;
     for (const auto& a : allowed) list += " " + a;

@@ -2,15 +2,16 @@
 #include <cmath>
 
 #include "scene/sections.h"
+#include "scene/system_sections.h"
 
 namespace ambient::scene {
 namespace {
 
 void readPanel(Section& s, const SceneSpec& spec, PanelSpec& p) {
-  const bool vortex = spec.system == SystemKind::Vortex;
-  p.kind = s.choice("kind", vortex ? "snapshot" : "timeseries",
-                    {"timeseries", "sweep", "paths", "snapshot"});
-  if (p.kind == "sweep" && !spec.sweep.present)
+  const std::string kind = s.choice("kind", system(spec).default_panel, {"timeseries", "sweep", "paths", "snapshot"});
+  p.kind = kind == "sweep" ? PanelKind::Sweep : kind == "paths" ? PanelKind::Paths
+           : kind == "snapshot" ? PanelKind::Snapshot : PanelKind::Timeseries;
+  if (p.kind == PanelKind::Sweep && !spec.sweep.present)
     s.fail("kind", "a kind = \"sweep\" panel needs a [sweep] section in the scene");
   p.title = s.text("title", "");
   p.xlabel = s.text("xlabel", "");
@@ -20,7 +21,7 @@ void readPanel(Section& s, const SceneSpec& spec, PanelSpec& p) {
   p.xlim = s.numbers("xlim", 2, 2);
   p.ylim = s.numbers("ylim", 2, 2);
   p.series = s.texts("series");
-  if (p.kind == "timeseries" && p.series.empty())
+  if (p.kind == PanelKind::Timeseries && p.series.empty())
     s.fail("series", "a timeseries panel needs series = [\"...\"] (columns of ambient simulate --csv)");
   p.labels = s.texts("labels");
   p.set = s.texts("set");
@@ -28,16 +29,18 @@ void readPanel(Section& s, const SceneSpec& spec, PanelSpec& p) {
   p.values = s.numbers("values");
   if (!p.family.empty() && p.values.empty())
     s.fail("family", "'family' needs 'values' = [...] (one run per value)");
-  p.marks = s.texts("marks");
-  for (const std::string& m : p.marks)
+  for (const std::string& m : s.texts("marks")) {
     if (m != "omega_nat" && m != "omega_mod")
       s.fail("marks", "unknown mark '" + m + "' (known: omega_nat, omega_mod)");
+    p.marks.push_back(m == "omega_nat" ? SweepMark::OmegaNat : SweepMark::OmegaMod);
+  }
   p.t = s.numbers("t", 2, 2);
   if (!p.t.empty() && !(p.t[0] < p.t[1])) s.fail("t", "'t' must be [t0, t1] with t0 < t1");
   p.at = s.number("at", -1);
-  p.y = s.choice("y", "", {"", "xi_mean", "theta_inf", "dtheta"});
-  if (p.y.empty()) p.y = spec.sweep.metric == "asymptotic_headings" ? "theta_inf" : "xi_mean";
-  p.x = s.choice("x", "", {"", "M/m"});
+  const std::string y = s.choice("y", "", {"", "xi_mean", "theta_inf", "dtheta"});
+  if (y.empty()) p.y = spec.sweep.metric == SweepMetric::AsymptoticHeadings ? SweepY::ThetaInf : SweepY::XiMean;
+  else p.y = y == "theta_inf" ? SweepY::ThetaInf : y == "dtheta" ? SweepY::DTheta : SweepY::XiMean;
+  p.x = s.choice("x", "", {"", "M/m"}) == "M/m" ? SweepX::MassRatio : SweepX::Parameter;
   s.finish();
 }
 

@@ -1,10 +1,13 @@
 #pragma once
 // SceneSpec: a validated scene file, one struct per section. scene::load fills it; sim/
 // models are built from it, viz/ reads its view options, app/ its render settings.
+#include <any>
+#include <bitset>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "sim/beanie_metrics.h"
 #include "sim/beanie_system.h"
 #include "sim/integrator.h"
 #include "sim/vortex_system.h"
@@ -15,8 +18,6 @@ namespace ambient::scene {
 struct Rgba {
   float r = 0, g = 0, b = 0, a = 1;
 };
-
-enum class SystemKind { Beanie, Vortex };
 
 // [simulate]
 struct SimulateSpec {
@@ -33,6 +34,8 @@ struct SimulateSpec {
   }
 };
 
+enum class PngLevel { Fast, Small };   // zlib effort of PNG output
+
 // [render]
 struct RenderSpec {
   int width = 1280, height = 720;    // px
@@ -42,18 +45,43 @@ struct RenderSpec {
   int crf = 20;                      // libx264 constant rate factor
   std::string preset = "veryfast";   // libx264 preset
   int msaa = 0;                      // samples (0 = analytic anti-aliasing)
-  std::string png = "fast";          // fast | small
+  PngLevel png = PngLevel::Fast;     // png = "fast" | "small"
   double scale = 1;                  // line width / text scale relative to a 1080p frame
   double sweep_seconds = 2;          // --sweep: s of video per sweep value
 };
 
-// [view]: what to draw and how (consumed by viz/)
-struct ViewSpec {
-  std::string frame = "world";       // world | platform: frame of trajectories and camera
-  std::string camera = "fit";        // fit (whole run, fixed) | follow | fixed
+// The typed view options (as MuJoCo's mjvOption / mjvCamera): scene/ validates the strings of
+// a scene file once and fills these; viz/ reads only them.
+
+// frame of trajectories and camera: world, the platform's (beanie) or the body's (vortex)
+enum class ViewFrame { World, Platform, Body };
+
+// which world rectangle is shown; pan and zoom edit only this
+enum class CameraMode { Fit, Follow, Fixed };  // fit: the whole run, fixed; follow: centred
+struct CameraSpec {
+  CameraMode mode = CameraMode::Fit;
   double center_x = 0, center_y = 0; // fixed camera centre, world units
   double span = 0;                   // world units visible vertically (0 = automatic)
-  std::vector<std::string> layers;   // empty = the system's defaults
+};
+
+// the layers a view can draw, by system: beanie (platform .. beanie), vortex (flow .. path)
+enum class Layer { Platform, Trail, Ghosts, Beanie, Flow, Streamlines, Trails, Vortices, Body, Path,
+                   Colorbar, Overlay, Count };
+struct LayerSet {
+  bool listed = false;               // false: the view draws its system's defaults
+  std::bitset<static_cast<size_t>(Layer::Count)> on;
+  bool has(Layer l) const { return on.test(static_cast<size_t>(l)); }
+  void set(Layer l, bool v = true) {
+    on.set(static_cast<size_t>(l), v);
+    listed = true;
+  }
+};
+
+// [view]: what to draw and how (consumed by viz/)
+struct ViewSpec {
+  ViewFrame frame = ViewFrame::World;
+  CameraSpec camera;
+  LayerSet layers;
   double trail = 0;                  // s of trail behind each agent; 0 = the whole run
   int ghosts = 0;                    // past poses drawn faintly
   double ghost_interval = 1;         // s between ghosts
@@ -68,24 +96,32 @@ struct ViewSpec {
   bool streamlines = false;
 };
 
+enum class SweepMetric { MeanForwardSpeed, AsymptoticHeadings };
+
 // [sweep]: a batch of runs over one parameter
 struct SweepSpec {
   bool present = false;
   std::string parameter;             // any scene key, e.g. "platform.omega", "beanie.2.phi"
   std::string parameter_where;       // file:line:col of the parameter, for error messages
   std::vector<double> values;
-  std::string metric = "mean_forward_speed";   // | asymptotic_headings
+  bool drive_frequency = false;      // the parameter is platform.omega (ω_nat, ω_mod apply)
+  SweepMetric metric = SweepMetric::MeanForwardSpeed;
   double T = 400;                    // mean_forward_speed: end time, s
   int periods = 3;                   // drive periods averaged before T
-  std::string frame = "platform";    // platform | world velocity
+  sim::SpeedFrame frame = sim::SpeedFrame::Platform;  // of the forward speed
   int beanie = 1;                    // 1-based
   double tol = 1e-6;                 // asymptotic_headings: convergence tolerance
   double t_max = 5000;               // cap, s
 };
 
+enum class PanelKind { Timeseries, Sweep, Paths, Snapshot };
+enum class SweepMark { OmegaNat, OmegaMod };   // vertical lines of a sweep panel
+enum class SweepY { XiMean, ThetaInf, DTheta };  // the metric column a sweep panel plots
+enum class SweepX { Parameter, MassRatio };      // the parameter, or platform.M over beanie 1's m
+
 // one panel of a [figure]: a plot or a picture of the system
 struct PanelSpec {
-  std::string kind = "timeseries";   // timeseries | sweep | paths | snapshot
+  PanelKind kind = PanelKind::Timeseries;
   std::string title, xlabel, ylabel;
   bool xlog = false, ylog = false;
   std::vector<double> xlim, ylim;    // empty = automatic
@@ -94,11 +130,11 @@ struct PanelSpec {
   std::vector<std::string> set;      // overrides for this panel's runs ("beanie.1.C=0.5")
   std::string family;                // one run per value of this key (timeseries, paths)
   std::vector<double> values;        // its values
-  std::vector<std::string> marks;    // sweep: vertical lines: omega_nat, omega_mod
+  std::vector<SweepMark> marks;      // sweep: vertical lines, in the order given
   std::vector<double> t;             // [t0, t1] window of the runs (default [0, t_end])
   double at = -1;                    // snapshot: time, s (< 0: t_end)
-  std::string y = "xi_mean";         // sweep: metric column plotted ("theta_inf": all headings)
-  std::string x = "";                // sweep: "M/m" plots platform.M over beanie 1's m
+  SweepY y = SweepY::XiMean;         // sweep: metric column plotted (ThetaInf: all headings)
+  SweepX x = SweepX::Parameter;
 };
 
 // [figure]: a still built of panels (plots, snapshots) for a paper or slides
@@ -114,15 +150,25 @@ struct FigureSpec {
 struct SceneSpec {
   std::string path;                  // file it came from
   std::string title;
-  SystemKind system = SystemKind::Beanie;
-  sim::BeanieSystemSpec beanie;
-  sim::VortexSystemSpec vortex;
+  // the system: its registered name ([scene] system, scene/system_sections.h) and its
+  // parameters, of the type that system's entry reads and its runs take
+  std::string system = "beanie";
+  std::any model = sim::BeanieSystemSpec{};
   SimulateSpec simulate;
   RenderSpec render;
   ViewSpec view;
   SweepSpec sweep;
   FigureSpec figure;
   std::vector<std::string> overrides;   // the --set options applied, in order
+
+  // the model as a T; throws std::bad_any_cast when the system's parameters are another type
+  template <class T> const T& modelAs() const { return std::any_cast<const T&>(model); }
+  template <class T> T& modelAs() { return std::any_cast<T&>(model); }
+  // the built-in systems' parameters
+  const sim::BeanieSystemSpec& beanie() const { return modelAs<sim::BeanieSystemSpec>(); }
+  sim::BeanieSystemSpec& beanie() { return modelAs<sim::BeanieSystemSpec>(); }
+  const sim::VortexSystemSpec& vortex() const { return modelAs<sim::VortexSystemSpec>(); }
+  sim::VortexSystemSpec& vortex() { return modelAs<sim::VortexSystemSpec>(); }
 };
 
 }  // namespace ambient::scene

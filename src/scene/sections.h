@@ -6,7 +6,11 @@
 
 namespace ambient::scene {
 
+struct SystemSections;
+
 void readScene(Section& top, SceneSpec& spec);
+// the registered entry of spec.system (readScene validated the name)
+const SystemSections& system(const SceneSpec& spec);
 void readBeanieSystem(Section& top, SceneSpec& spec);
 void readVortexSystem(Section& top, SceneSpec& spec);
 void readSimulate(Section& top, SceneSpec& spec);

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "scene/sections.h"
+#include "scene/system_sections.h"
 
 namespace ambient::scene {
 namespace {
@@ -43,15 +44,21 @@ void readSweep(Section& top, SceneSpec& spec) {
   else w.values = s.numbers("values", 1);
 
   // the metric and its options
-  w.metric = s.choice("metric", w.metric, {"mean_forward_speed", "asymptotic_headings"});
+  w.drive_frequency = w.parameter == "platform.omega";
+  w.metric = s.choice("metric", "mean_forward_speed", {"mean_forward_speed", "asymptotic_headings"}) ==
+                     "asymptotic_headings"
+                 ? SweepMetric::AsymptoticHeadings
+                 : SweepMetric::MeanForwardSpeed;
   w.T = s.number("T", w.T, Range::Positive);
   w.periods = s.integer("periods", w.periods, 1, 100000);
-  w.frame = s.choice("frame", w.frame, {"platform", "world"});
-  const int n = static_cast<int>(spec.beanie.beanies.size());
+  w.frame = s.choice("frame", "platform", {"platform", "world"}) == "world" ? sim::SpeedFrame::World
+                                                                             : sim::SpeedFrame::Platform;
+  const bool metrics = system(spec).sweep_metrics;
+  const int n = metrics ? static_cast<int>(spec.beanie().beanies.size()) : 1;
   w.beanie = s.integer("beanie", w.beanie, 1, std::max(1, n));
   w.tol = s.number("tol", w.tol, Range::Positive);
   w.t_max = s.number("t_max", w.t_max, Range::Positive);
-  if (spec.system != SystemKind::Beanie)
+  if (!metrics)
     s.fail("metric", "[sweep] metrics are defined for beanie scenes only");
   s.finish();
 }

@@ -103,7 +103,7 @@ void readNeighbour(Section& top, const sim::CylinderParams& b, sim::NeighbourSpe
 }  // namespace
 
 void readVortexSystem(Section& top, SceneSpec& spec) {
-  sim::VortexSystemSpec& vs = spec.vortex;
+  sim::VortexSystemSpec& vs = spec.vortex();
   readBody(top, vs.body);
   readVortices(top, vs.body, vs.vortices);
   readEjection(top, vs.ejection);

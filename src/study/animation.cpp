@@ -1,6 +1,8 @@
-// The animations of the two systems: which run, which view, and how a sample reaches the view.
+// The animations of the built-in systems: which run, which view, and how a sample reaches the
+// view; makeAnimation asks the scene's system (system.h).
 #include "study/animation.h"
 
+#include "study/builtin_systems.h"
 #include "study/grid_animation.h"
 #include "sim/beanie_system.h"
 #include "sim/vortex_system.h"
@@ -15,7 +17,10 @@ struct BeanieSystem {
   using View = viz::BeanieView;
   using Extents = viz::BeanieExtents;
   static std::unique_ptr<Run> makeRun(const scene::SceneSpec& s) {
-    return std::make_unique<Run>(s.beanie, s.simulate.integrator());
+    return std::make_unique<Run>(s.beanie(), s.simulate.integrator());
+  }
+  static View makeView(const scene::SceneSpec& s, int w, int h) {
+    return View(s.view, s.beanie(), s.title, s.render.scale, w, h);
   }
   static viz::BeanieSample sample(const Run& r) {
     return viz::sampleBeanies(r.system(), r.time(), r.state());
@@ -30,7 +35,10 @@ struct VortexSystem {
   using View = viz::VortexView;
   using Extents = viz::VortexExtents;
   static std::unique_ptr<Run> makeRun(const scene::SceneSpec& s) {
-    return std::make_unique<Run>(s.vortex, s.simulate.integrator());
+    return std::make_unique<Run>(s.vortex(), s.simulate.integrator());
+  }
+  static View makeView(const scene::SceneSpec& s, int w, int h) {
+    return View(s.view, s.vortex().ejection, s.title, s.render.scale, w, h);
   }
   static void addExtent(Extents& e, const Run& r) { e.add(r.state()); }
   static void record(View& v, const Run& r) { v.record(r.time(), r.state()); }
@@ -39,11 +47,17 @@ struct VortexSystem {
 
 }  // namespace
 
+std::unique_ptr<Animation> makeBeanieAnimation(const scene::SceneSpec& spec, const Timeline& tl, int w, int h) {
+  return std::make_unique<GridAnimation<BeanieSystem>>(spec, tl, w, h);
+}
+
+std::unique_ptr<Animation> makeVortexAnimation(const scene::SceneSpec& spec, const Timeline& tl, int w, int h) {
+  return std::make_unique<GridAnimation<VortexSystem>>(spec, tl, w, h);
+}
+
 std::unique_ptr<Animation> makeAnimation(const scene::SceneSpec& spec, const Timeline& timeline,
                                          int width, int height) {
-  if (spec.system == scene::SystemKind::Vortex)
-    return std::make_unique<GridAnimation<VortexSystem>>(spec, timeline, width, height);
-  return std::make_unique<GridAnimation<BeanieSystem>>(spec, timeline, width, height);
+  return systemOf(spec).animation(spec, timeline, width, height);
 }
 
 }  // namespace ambient::study

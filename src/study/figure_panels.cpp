@@ -81,10 +81,12 @@ std::vector<PanelRun> panelRuns(const PanelContext& ctx) {
 }
 
 PanelPlot buildPanel(const PanelContext& ctx) {
-  const std::string& kind = ctx.panel.kind;
-  if (kind == "sweep") return sweepPanel(ctx);
-  if (kind == "paths") return pathsPanel(ctx);
-  if (kind == "snapshot") return snapshotPanel(ctx);
+  switch (ctx.panel.kind) {
+    case scene::PanelKind::Sweep: return sweepPanel(ctx);
+    case scene::PanelKind::Paths: return pathsPanel(ctx);
+    case scene::PanelKind::Snapshot: return snapshotPanel(ctx);
+    case scene::PanelKind::Timeseries: break;
+  }
   return timeseriesPanel(ctx);
 }
 
@@ -112,7 +114,7 @@ PanelPlot timeseriesPanel(const PanelContext& ctx) {
   PanelPlot out;
   out.plot.axes = panelAxes(p);
   if (out.plot.axes.xlabel.empty()) out.plot.axes.xlabel = "t";
-  const int beanies = static_cast<int>(ctx.spec.beanie.beanies.size());
+  const int beanies = makeSampler(ctx.spec)->agents();
   int colour = 0;
   for (size_t r = 0; r < runs.size(); ++r) {
     for (size_t j = 0; j < p.series.size(); ++j) {
@@ -145,7 +147,7 @@ PanelPlot sweepPanel(const PanelContext& ctx) {
   for (double v : sweep.values) points.push_back(sweepPointSpec(ctx.doc, sets, sweep, v));
   std::vector<std::vector<double>> results(points.size());
   sim::parallelFor(static_cast<int>(points.size()), 0, [&](int i) { results[i] = evaluateMetric(points[i]); });
-  return sweepPlot({ctx.spec, base.spec.beanie, base.label, p}, results);
+  return sweepPlot({ctx.spec, base.spec.beanie(), base.label, p}, results);
 }
 
 PanelPlot sweepPlot(const SweepPlotContext& ctx, const std::vector<std::vector<double>>& results) {
@@ -154,16 +156,17 @@ PanelPlot sweepPlot(const SweepPlotContext& ctx, const std::vector<std::vector<d
   PanelPlot out;
   out.plot.axes = panelAxes(p);
   const double m1 = ctx.beanies.beanies.at(0).m;
+  const bool mass_ratio = p.x == scene::SweepX::MassRatio;
   std::vector<double> x;
   for (size_t i = 0; i < results.size() && i < sweep.values.size(); ++i)
-    x.push_back(p.x == "M/m" ? sweep.values[i] / m1 : sweep.values[i]);
-  if (out.plot.axes.xlabel.empty()) out.plot.axes.xlabel = p.x == "M/m" ? "M/m" : prettyKey(sweep.parameter);
+    x.push_back(mass_ratio ? sweep.values[i] / m1 : sweep.values[i]);
+  if (out.plot.axes.xlabel.empty()) out.plot.axes.xlabel = mass_ratio ? "M/m" : prettyKey(sweep.parameter);
 
   // which metric columns become series
   const int n = static_cast<int>(ctx.beanies.beanies.size());
   std::vector<std::pair<int, std::string>> cols;
-  if (p.y == "xi_mean") cols.push_back({0, ctx.label.empty() ? "ξ_{mean}" : ctx.label});
-  else if (p.y == "dtheta") cols.push_back({n, "θ_2 − θ_1"});
+  if (p.y == scene::SweepY::XiMean) cols.push_back({0, ctx.label.empty() ? "ξ_{mean}" : ctx.label});
+  else if (p.y == scene::SweepY::DTheta) cols.push_back({n, "θ_2 − θ_1"});
   else
     for (int i = 0; i < n; ++i) cols.push_back({i, "θ_{" + std::to_string(i + 1) + ",∞}"});
   for (size_t c = 0; c < cols.size(); ++c) {
@@ -184,9 +187,9 @@ PanelPlot sweepPlot(const SweepPlotContext& ctx, const std::vector<std::vector<d
   const sim::BeanieParams& b = ctx.beanies.beanies.at(0);
   const double w_nat = std::sqrt(b.k / b.B), w_mod = std::sqrt(b.k * (b.B + b.C) / (b.B * b.C));
   bool nat = false, mod = false;
-  for (const std::string& m : p.marks) {
-    if (m == "omega_nat") nat = true, out.plot.marks.push_back({w_nat, "ω_{nat}", viz::palette::kMuted, true});
-    if (m == "omega_mod") mod = true, out.plot.marks.push_back({w_mod, "ω_{mod}", viz::palette::kMuted, true});
+  for (const scene::SweepMark m : p.marks) {
+    if (m == scene::SweepMark::OmegaNat) nat = true, out.plot.marks.push_back({w_nat, "ω_{nat}", viz::palette::kMuted, true});
+    if (m == scene::SweepMark::OmegaMod) mod = true, out.plot.marks.push_back({w_mod, "ω_{mod}", viz::palette::kMuted, true});
   }
   if (nat && mod) out.plot.bands.push_back({w_nat, w_mod, viz::Color{0.17f, 0.63f, 0.17f, 0.10f}, ""});
   return out;

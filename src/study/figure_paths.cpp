@@ -3,6 +3,7 @@
 #include <cmath>
 #include <memory>
 
+#include "study/builtin_systems.h"
 #include "study/errors.h"
 #include "study/figure_panels.h"
 #include "study/run_sampler.h"
@@ -44,8 +45,8 @@ void addEnds(PanelPlot& out, const viz::PlotSeries& path, bool& labelled) {
 // beanie centres, world frame (or relative to the platform when [view] frame = "platform")
 std::vector<viz::PlotSeries> beaniePaths(const scene::SceneSpec& spec) {
   auto sampler = makeSampler(spec);
-  const int n = static_cast<int>(spec.beanie.beanies.size());
-  const bool relative = spec.view.frame == "platform";
+  const int n = static_cast<int>(spec.beanie().beanies.size());
+  const bool relative = spec.view.frame == scene::ViewFrame::Platform;
   const int xp = sampler->column("xp"), yp = sampler->column("yp");
   std::vector<viz::PlotSeries> paths(n);
   std::vector<double> row;
@@ -67,7 +68,7 @@ struct VortexPaths {
   std::vector<double> kappa;
 };
 VortexPaths vortexPaths(const scene::SceneSpec& spec) {
-  sim::VortexRun run(spec.vortex, spec.simulate.integrator());
+  sim::VortexRun run(spec.vortex(), spec.simulate.integrator());
   VortexPaths out;
   for (double t : sampleTimes(0, spec.simulate.t_end, kSamples)) {
     if (!run.advanceTo(t))
@@ -109,25 +110,40 @@ void addVortexPaths(PanelPlot& out, VortexPaths paths, const std::string& prefix
   addEnds(out, paths.body, ends);
 }
 
-}  // namespace
-
-PanelPlot pathsPanel(const PanelContext& ctx) {
-  const std::vector<PanelRun> runs = panelRuns(ctx);
+// equal-aspect axes for paths in the plane
+PanelPlot pathsAxes(const scene::PanelSpec& panel) {
   PanelPlot out;
-  out.plot.axes = panelAxes(ctx.panel);
+  out.plot.axes = panelAxes(panel);
   out.plot.axes.equal_aspect = true;
   if (out.plot.axes.xlabel.empty()) out.plot.axes.xlabel = "x";
   if (out.plot.axes.ylabel.empty()) out.plot.axes.ylabel = "y";
-  bool ends = false;
+  return out;
+}
 
-  // one run per family value, in parallel
-  if (ctx.spec.system == scene::SystemKind::Vortex) {
-    std::vector<VortexPaths> paths(runs.size());
-    sim::parallelFor(static_cast<int>(runs.size()), 0, [&](int r) { paths[r] = vortexPaths(runs[r].spec); });
-    for (size_t r = 0; r < runs.size(); ++r)
-      addVortexPaths(out, paths[r], runs[r].label.empty() ? "" : runs[r].label + ": ", ends);
-    return out;
-  }
+}  // namespace
+
+PanelPlot pathsPanel(const PanelContext& ctx) {
+  const SystemEntry& system = systemOf(ctx.spec);
+  if (!system.paths_panel)
+    throw scene::SceneError(ctx.spec.path + ": [[figure.panel]] " + std::to_string(ctx.number) +
+                            ": kind = \"paths\" is not drawn for " + ctx.spec.system + " scenes");
+  return system.paths_panel(ctx, panelRuns(ctx));
+}
+
+// one run per family value, in parallel
+PanelPlot vortexPathsPanel(const PanelContext& ctx, const std::vector<PanelRun>& runs) {
+  PanelPlot out = pathsAxes(ctx.panel);
+  bool ends = false;
+  std::vector<VortexPaths> paths(runs.size());
+  sim::parallelFor(static_cast<int>(runs.size()), 0, [&](int r) { paths[r] = vortexPaths(runs[r].spec); });
+  for (size_t r = 0; r < runs.size(); ++r)
+    addVortexPaths(out, paths[r], runs[r].label.empty() ? "" : runs[r].label + ": ", ends);
+  return out;
+}
+
+PanelPlot beaniePathsPanel(const PanelContext& ctx, const std::vector<PanelRun>& runs) {
+  PanelPlot out = pathsAxes(ctx.panel);
+  bool ends = false;
   std::vector<std::vector<viz::PlotSeries>> paths(runs.size());
   sim::parallelFor(static_cast<int>(runs.size()), 0, [&](int r) { paths[r] = beaniePaths(runs[r].spec); });
   int colour = 0;
@@ -147,19 +163,29 @@ PanelPlot pathsPanel(const PanelContext& ctx) {
 }
 
 PanelPlot snapshotPanel(const PanelContext& ctx) {
-  if (ctx.spec.system != scene::SystemKind::Vortex)
+  const SystemEntry& system = systemOf(ctx.spec);
+  if (!system.snapshot_panel)
     throw scene::SceneError(ctx.spec.path + ": [[figure.panel]] " + std::to_string(ctx.number) +
                             ": kind = \"snapshot\" draws vortex scenes only");
+  return system.snapshot_panel(ctx);
+}
+
+PanelPlot vortexSnapshotPanel(const PanelContext& ctx) {
   // the run up to the snapshot time, recording trails on the way
   auto spec = std::make_shared<scene::SceneSpec>(panelRuns(ctx).front().spec);
   const double at = ctx.panel.at >= 0 ? ctx.panel.at : spec->simulate.t_end;
   spec->view.overlay = false;
   // a snapshot shows the flow, not the path markers (unless the scene lists layers)
-  if (spec->view.layers.empty()) spec->view.layers = {"flow", "streamlines", "trails", "vortices", "body"};
-  if (!spec->view.streamlines) std::erase(spec->view.layers, std::string("streamlines"));
-  auto view = std::make_shared<viz::VortexView>(*spec, 1, 1);
+  scene::LayerSet& layers = spec->view.layers;
+  if (!layers.listed)
+    for (scene::Layer l : {scene::Layer::Flow, scene::Layer::Streamlines, scene::Layer::Trails,
+                           scene::Layer::Vortices, scene::Layer::Body})
+      layers.set(l);
+  if (!spec->view.streamlines) layers.set(scene::Layer::Streamlines, false);
+  auto view = std::make_shared<viz::VortexView>(spec->view, spec->vortex().ejection, spec->title,
+                                                spec->render.scale, 1, 1);
   view->setPointScale(0.5f * ctx.px_per_pt);
-  auto run = std::make_shared<sim::VortexRun>(spec->vortex, spec->simulate.integrator());
+  auto run = std::make_shared<sim::VortexRun>(spec->vortex(), spec->simulate.integrator());
   viz::VortexExtents extents;
   for (double t : sampleTimes(0, at, 600)) {
     if (!run->advanceTo(t))

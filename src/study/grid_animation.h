@@ -1,7 +1,7 @@
 #pragma once
 // The animation of one system, generic over it: a simulation run sampled on the timeline's
 // trail grid, a view that records every sample and draws a frame. A System provides
-//   Run, View, Extents;  makeRun(spec);  addExtent(extents, run);  record(view, run);
+//   Run, View, Extents;  makeRun(spec);  makeView(spec, w, h);  addExtent(extents, run);  record(view, run);
 //   build(view, run)  (the picture at run.time()).
 #include <algorithm>
 #include <memory>
@@ -15,7 +15,7 @@ template <class System>
 class GridAnimation : public Animation {
  public:
   GridAnimation(const scene::SceneSpec& spec, const Timeline& tl, int width, int height)
-      : spec_(spec), timeline_(tl), view_(spec_, width, height) {
+      : spec_(spec), timeline_(tl), view_(System::makeView(spec, width, height)) {
     restart();
   }
 
@@ -64,7 +64,7 @@ class GridAnimation : public Animation {
       throw SimulationError("simulation of " + spec_.path + " failed: " + run_->status().message);
   }
 
-  scene::SceneSpec spec_;  // owned: the view keeps a reference to it
+  scene::SceneSpec spec_;
   Timeline timeline_;
   typename System::View view_;
   std::unique_ptr<typename System::Run> run_;

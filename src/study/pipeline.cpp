@@ -55,7 +55,7 @@ PipelineResult runPipeline(const scene::RenderSpec& spec, const PipelineJob& job
     if (spec.msaa == 0) video = mp4.get();  // banded read back is single-sampled only
     sink = std::move(mp4);
   } else {
-    const auto level = spec.png == "small" ? image::PngLevel::Small : image::PngLevel::Fast;
+    const auto level = spec.png == scene::PngLevel::Small ? image::PngLevel::Small : image::PngLevel::Fast;
     sink = output::makePngSequenceSink(job.path, level, 2);
   }
   // the encoder started its threads in the sink's constructor: tuning this thread now leaves

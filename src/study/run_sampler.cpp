@@ -1,8 +1,9 @@
-// Run samplers for the beanie and vortex systems.
+// Run samplers and runs of the beanie and vortex systems.
 #include "study/run_sampler.h"
 
 #include <cmath>
 
+#include "study/builtin_systems.h"
 #include "study/errors.h"
 #include "sim/beanie_system.h"
 
@@ -12,7 +13,7 @@ namespace {
 class BeanieSampler : public RunSampler {
  public:
   explicit BeanieSampler(const scene::SceneSpec& spec)
-      : path_(spec.path), run_(spec.beanie, spec.simulate.integrator()), n_(int(spec.beanie.beanies.size())) {
+      : path_(spec.path), run_(spec.beanie(), spec.simulate.integrator()), n_(int(spec.beanie().beanies.size())) {
     columns_ = {"t", "xp", "yp"};
     for (int i = 1; i <= n_; ++i)
       for (const char* c : {"x", "y", "theta", "phi", "xi", "J_LT", "J_RW"})
@@ -20,6 +21,7 @@ class BeanieSampler : public RunSampler {
     for (const char* c : {"J_X", "J_Y", "energy", "constraint_residual"}) columns_.push_back(c);
   }
   const std::vector<std::string>& columns() const override { return columns_; }
+  int agents() const override { return n_; }
 
   void sample(double t, std::vector<double>& row) override {
     // exact sample times by dense output, never "the nearest step"
@@ -48,7 +50,7 @@ class BeanieSampler : public RunSampler {
 class VortexSampler : public RunSampler {
  public:
   explicit VortexSampler(const scene::SceneSpec& spec)
-      : path_(spec.path), run_(spec.vortex, spec.simulate.integrator()) {}
+      : path_(spec.path), run_(spec.vortex(), spec.simulate.integrator()) {}
   const std::vector<std::string>& columns() const override { return columns_; }
 
   void sample(double t, std::vector<double>& row) override {
@@ -59,7 +61,21 @@ class VortexSampler : public RunSampler {
     row = {t, s.centre().real(), s.centre().imag(), d.u, d.v, double(d.n_vortices), d.energy,
            d.Lx, d.Ly, d.min_gap};
   }
-  const sim::VortexRun& run() const { return run_; }
+  // "vortices": t, k, x, y, kappa of every vortex now; "ejections": t, gamma, alpha of each so far
+  std::vector<std::string> tableColumns(const std::string& table) const override {
+    if (table == kVortices) return {"t", "k", "x", "y", "kappa"};
+    if (table == kEjections) return {"t", "gamma", "alpha"};
+    return {};
+  }
+  void tableRows(const std::string& table, std::vector<std::vector<double>>& rows) const override {
+    rows.clear();
+    if (table == kVortices) {
+      const sim::VortexState& s = run_.state();
+      for (int k = 0; k < s.size(); ++k) rows.push_back({run_.time(), double(k + 1), s.x()[k], s.y()[k], s.kappa()[k]});
+    } else if (table == kEjections) {
+      for (const sim::EjectionRecord& e : run_.ejections()) rows.push_back({e.t, e.gamma, e.alpha});
+    }
+  }
 
  private:
   std::string path_;
@@ -79,14 +95,36 @@ int RunSampler::column(const std::string& name) const {
   throw UsageError("no column '" + name + "' in this run; columns:" + known);
 }
 
-std::unique_ptr<RunSampler> makeSampler(const scene::SceneSpec& spec) {
-  if (spec.system == scene::SystemKind::Vortex) return std::make_unique<VortexSampler>(spec);
+std::vector<std::string> RunSampler::tableColumns(const std::string&) const { return {}; }
+void RunSampler::tableRows(const std::string&, std::vector<std::vector<double>>&) const {}
+
+std::unique_ptr<RunSampler> makeBeanieSampler(const scene::SceneSpec& spec) {
   return std::make_unique<BeanieSampler>(spec);
 }
+std::unique_ptr<RunSampler> makeVortexSampler(const scene::SceneSpec& spec) {
+  return std::make_unique<VortexSampler>(spec);
+}
+std::unique_ptr<RunSampler> makeSampler(const scene::SceneSpec& spec) { return systemOf(spec).sampler(spec); }
 
-const sim::VortexRun* vortexRunOf(const RunSampler& sampler) {
-  const auto* v = dynamic_cast<const VortexSampler*>(&sampler);
-  return v ? &v->run() : nullptr;
+// the built-in systems' runs behind the system interface
+template <class Run>
+class RunOf : public SystemRun {
+ public:
+  template <class Spec>
+  RunOf(const Spec& s, const sim::IntegratorOptions& o) : run_(s, o) {}
+  bool advanceTo(double t) override { return run_.advanceTo(t); }
+  std::string failure() const override { return run_.status().message; }
+  long rhsEvaluations() const override { return run_.rhsEvaluations(); }
+
+ private:
+  Run run_;
+};
+
+std::unique_ptr<SystemRun> makeBeanieRun(const scene::SceneSpec& spec) {
+  return std::make_unique<RunOf<sim::BeanieRun>>(spec.beanie(), spec.simulate.integrator());
+}
+std::unique_ptr<SystemRun> makeVortexRun(const scene::SceneSpec& spec) {
+  return std::make_unique<RunOf<sim::VortexRun>>(spec.vortex(), spec.simulate.integrator());
 }
 
 std::vector<double> sampleTimes(double t0, double t1, long n) {

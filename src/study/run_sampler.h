@@ -1,12 +1,11 @@
 #pragma once
 // A run sampled at increasing times into named columns: the rows of `ambient simulate --csv`,
-// also what figure panels plot. One implementation per system.
+// also what figure panels plot. One implementation per system (system.h).
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "scene/scene_spec.h"
-#include "sim/vortex_system.h"
 
 namespace ambient::study {
 
@@ -18,15 +17,24 @@ class RunSampler {
   virtual void sample(double t, std::vector<double>& row) = 0;
   // index of a column; throws UsageError naming the known columns
   int column(const std::string& name) const;
+  // how many numbered agents the columns describe ("x1", "x2", ...); 0 = none
+  virtual int agents() const { return 0; }
+
+  // Tables besides the rows, by name (kVortices, kEjections): their columns (empty: this system
+  // has no such table), and their rows at the last sampled time. None by default.
+  virtual std::vector<std::string> tableColumns(const std::string& table) const;
+  virtual void tableRows(const std::string& table, std::vector<std::vector<double>>& rows) const;
 };
+
+// tables of vortex scenes: every vortex at each sample; every ejection so far
+inline const std::string kVortices = "vortices";
+inline const std::string kEjections = "ejections";
 
 // beanie: t, xp, yp, per beanie x{i}, y{i}, theta{i}, phi{i}, xi{i}, J_LT{i}, J_RW{i}, then
 //         J_X, J_Y, energy, constraint_residual
 // vortex: t, xc, yc, u, v, n_vortices, energy, Lx, Ly, min_gap
+// (the scene's system's sampler, system.h)
 std::unique_ptr<RunSampler> makeSampler(const scene::SceneSpec& spec);
-
-// the vortex sampler's run, for per-vortex tables and paths (nullptr for other systems)
-const sim::VortexRun* vortexRunOf(const RunSampler& sampler);
 
 // n + 1 evenly spaced times from t0 to t1 (t1 exact)
 std::vector<double> sampleTimes(double t0, double t1, long n);

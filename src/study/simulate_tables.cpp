@@ -12,13 +12,15 @@ namespace ambient::study {
 void writeTables(const scene::SceneSpec& spec, double every, const std::string& path,
                  const std::string& vortices_path, const std::string& ejections_path) {
   const auto sampler = makeSampler(spec);
-  const sim::VortexRun* vortex = vortexRunOf(*sampler);
-  if (!vortex && (!vortices_path.empty() || !ejections_path.empty()))
+  const std::vector<std::string> vortex_cols = sampler->tableColumns(kVortices);
+  const std::vector<std::string> ejection_cols = sampler->tableColumns(kEjections);
+  if ((vortex_cols.empty() && !vortices_path.empty()) || (ejection_cols.empty() && !ejections_path.empty()))
     throw UsageError("--vortices-csv and --ejections-csv are for vortex scenes");
   CsvWriter out(path, sampler->columns());
   std::optional<CsvWriter> vort, ej;
-  if (!vortices_path.empty()) vort.emplace(vortices_path, std::vector<std::string>{"t", "k", "x", "y", "kappa"});
-  if (!ejections_path.empty()) ej.emplace(ejections_path, std::vector<std::string>{"t", "gamma", "alpha"});
+  if (!vortices_path.empty()) vort.emplace(vortices_path, vortex_cols);
+  if (!ejections_path.empty()) ej.emplace(ejections_path, ejection_cols);
+  std::vector<std::vector<double>> table_rows;
 
   // one row per multiple of `every`, t_end included when it is one
   const long rows = static_cast<long>(std::floor(spec.simulate.t_end / every + 1e-9));
@@ -28,13 +30,14 @@ void writeTables(const scene::SceneSpec& spec, double every, const std::string& 
     sampler->sample(t, row);
     out.row(row);
     if (vort) {
-      const sim::VortexState& s = vortex->state();
-      for (int k = 0; k < s.size(); ++k) vort->row({t, double(k + 1), s.x()[k], s.y()[k], s.kappa()[k]});
+      sampler->tableRows(kVortices, table_rows);
+      for (const auto& v : table_rows) vort->row(v);
     }
   }
   // the commanded (t, Γ, α) of every ejection so far
   if (ej) {
-    for (const sim::EjectionRecord& e : vortex->ejections()) ej->row({e.t, e.gamma, e.alpha});
+    sampler->tableRows(kEjections, table_rows);
+    for (const auto& e : table_rows) ej->row(e);
     ej->commit();
   }
   if (vort) vort->commit();

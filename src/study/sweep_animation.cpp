@@ -28,16 +28,18 @@ constexpr float kCaptionPt = 40;
 // the first [figure] sweep panel, else one plotting the metric's natural column
 scene::PanelSpec curvePanel(const scene::SceneSpec& spec) {
   scene::PanelSpec p;
-  p.kind = "sweep";
-  p.y = spec.sweep.metric == "mean_forward_speed" ? "xi_mean" : "theta_inf";
-  p.title = spec.sweep.metric == "mean_forward_speed" ? "mean forward speed" : "asymptotic headings";
+  const bool speed = spec.sweep.metric == scene::SweepMetric::MeanForwardSpeed;
+  p.kind = scene::PanelKind::Sweep;
+  p.y = speed ? scene::SweepY::XiMean : scene::SweepY::ThetaInf;
+  p.title = speed ? "mean forward speed" : "asymptotic headings";
   for (const scene::PanelSpec& f : spec.figure.panels)
-    if (f.kind == "sweep") {
+    if (f.kind == scene::PanelKind::Sweep) {
       p = f;
       break;
     }
   // a drive-frequency sweep always shows where the band is
-  if (spec.sweep.parameter == "platform.omega" && p.x != "M/m") p.marks = {"omega_nat", "omega_mod"};
+  if (spec.sweep.drive_frequency && p.x != scene::SweepX::MassRatio)
+    p.marks = {scene::SweepMark::OmegaNat, scene::SweepMark::OmegaMod};
   return p;
 }
 
@@ -100,7 +102,7 @@ SweepAnimation::SweepAnimation(const scene::SceneDocument& doc, const std::vecto
   // axes fixed over the whole sweep; the whole curve drawn invisibly under every frame so that
   // the legend keeps the corner that suits the complete sweep
   panel_ = curvePanel(spec);
-  full_ = sweepPlot({base_, base_.beanie, "", panel_}, results_).plot;
+  full_ = sweepPlot({base_, base_.beanie(), "", panel_}, results_).plot;
   if (!full_.axes.xlim) full_.axes.xlim = paddedRange(full_, true);
   if (!full_.axes.ylim) full_.axes.ylim = paddedRange(full_, false);
   for (viz::PlotSeries& s : full_.series) {
@@ -171,7 +173,7 @@ void SweepAnimation::addCurve(viz::Frame& f, int k) const {
   // the whole invisible curve, the values so far on top, the current one in red
   viz::Plot plot = full_;
   const std::vector<std::vector<double>> so_far(results_.begin(), results_.begin() + k + 1);
-  const viz::Plot grown = sweepPlot({base_, base_.beanie, "", panel_}, so_far).plot;
+  const viz::Plot grown = sweepPlot({base_, base_.beanie(), "", panel_}, so_far).plot;
   for (const viz::PlotSeries& s : grown.series) {
     plot.series.push_back(s);
     viz::PlotSeries now;

@@ -25,24 +25,29 @@ void BeanieExtents::add(const BeanieSample& s) {
   }
 }
 
-BeanieView::BeanieView(const scene::SceneSpec& spec, int width, int height)
-    : spec_(spec), width_(width), height_(height), platform_frame_(spec.view.frame == "platform") {
-  pt_ = scaleFor(height, spec.render.scale).px_per_pt;
+BeanieView::BeanieView(const scene::ViewSpec& view, const sim::BeanieSystemSpec& model,
+                       std::string title, double scale, int width, int height)
+    : view_(view), title_(std::move(title)), width_(width), height_(height),
+      platform_frame_(view.frame == scene::ViewFrame::Platform) {
+  pt_ = scaleFor(height, scale).px_per_pt;
   // the largest wheel distance sets the size of every body (a = 0 still draws a body)
   body_ = 0;
-  for (const sim::BeanieParams& b : spec.beanie.beanies) body_ = std::max(body_, b.a);
+  for (const sim::BeanieParams& b : model.beanies) {
+    body_ = std::max(body_, b.a);
+    wheel_a_.push_back(b.a);
+  }
   if (body_ <= 0) body_ = 1;
-  trails_.resize(spec.beanie.beanies.size());
+  trails_.resize(model.beanies.size());
 }
 
-bool BeanieView::layer(const char* name) const {
-  const auto& l = spec_.view.layers;
-  if (l.empty()) return std::string(name) != "ghosts" || spec_.view.ghosts > 0;
-  return std::find(l.begin(), l.end(), name) != l.end();
+bool BeanieView::layer(scene::Layer l) const {
+  // by default every layer, ghosts when there are any
+  if (!view_.layers.listed) return l != scene::Layer::Ghosts || view_.ghosts > 0;
+  return view_.layers.has(l);
 }
 
 Color BeanieView::ground() const {
-  return toColor(layer("platform") ? spec_.view.platform : spec_.view.background);
+  return toColor(layer(scene::Layer::Platform) ? view_.platform : view_.background);
 }
 
 void BeanieView::setExtents(const BeanieExtents& extents) { extents_ = extents; }
@@ -63,8 +68,8 @@ void BeanieView::record(const BeanieSample& s) {
     trails_[i].push_back({float(p.x()), float(p.y())});
   }
   trail_t_.push_back(s.t);
-  if (spec_.view.ghosts > 0) {
-    const double every = spec_.view.ghost_interval;
+  if (view_.ghosts > 0) {
+    const double every = view_.ghost_interval;
     if (ghosts_.empty() || s.t >= ghosts_.back().t + every - 1e-9)
       ghosts_.push_back({s.t, s.beanies, s.platform});
   }
@@ -72,10 +77,10 @@ void BeanieView::record(const BeanieSample& s) {
 
 WorldRect BeanieView::camera(const BeanieSample& s) const {
   const double aspect = static_cast<double>(width_) / height_;
-  const scene::ViewSpec& v = spec_.view;
+  const scene::CameraSpec& v = view_.camera;
   const double min_span = v.span > 0 ? v.span : 6 * body_;
-  if (v.camera == "fixed") return centredRect(v.center_x, v.center_y, min_span, aspect);
-  if (v.camera == "follow") {
+  if (v.mode == scene::CameraMode::Fixed) return centredRect(v.center_x, v.center_y, min_span, aspect);
+  if (v.mode == scene::CameraMode::Follow) {
     // centre on the beanies' mean position, constant zoom
     Eigen::Vector2d c(0, 0);
     for (size_t i = 0; i < s.beanies.size(); ++i) c += toView(s, static_cast<int>(i));
@@ -116,7 +121,7 @@ void BeanieView::drawPlatform(Panel& p, const BeanieSample& s) const {
   const double margin = 2.5 * body_;
   const WorldRect plate{rel.xmin - margin + o.x(), rel.xmax + margin + o.x(),
                         rel.ymin - margin + o.y(), rel.ymax + margin + o.y()};
-  const Color fill = toColor(spec_.view.platform);
+  const Color fill = toColor(view_.platform);
   Polygon rect;
   rect.points = {{float(plate.xmin), float(plate.ymin)}, {float(plate.xmax), float(plate.ymin)},
                  {float(plate.xmax), float(plate.ymax)}, {float(plate.xmin), float(plate.ymax)}};
@@ -145,7 +150,7 @@ void BeanieView::drawPlatform(Panel& p, const BeanieSample& s) const {
 
 void BeanieView::drawTrails(Panel& p, double t) const {
   // whole-run trails are solid; a finite trail fades out towards its tail
-  const double window = spec_.view.trail;
+  const double window = view_.trail;
   for (size_t i = 0; i < trails_.size(); ++i) {
     size_t first = 0;
     if (window > 0)
@@ -153,7 +158,7 @@ void BeanieView::drawTrails(Panel& p, double t) const {
     if (trails_[i].size() < first + 2) continue;
     Polyline l;
     l.points.assign(trails_[i].begin() + first, trails_[i].end());
-    l.color = agentColor(spec_.view, static_cast<int>(i));
+    l.color = agentColor(view_, static_cast<int>(i));
     l.width_px = 2.5f * pt_;
     if (window > 0) {
       const size_t n = l.points.size();
@@ -166,7 +171,7 @@ void BeanieView::drawTrails(Panel& p, double t) const {
 
 void BeanieView::drawGhosts(Panel& p, double t) const {
   // the last `ghosts` recorded poses, fainter the older they are
-  const int n = std::min<int>(spec_.view.ghosts, static_cast<int>(ghosts_.size()));
+  const int n = std::min<int>(view_.ghosts, static_cast<int>(ghosts_.size()));
   for (int g = 0; g < n; ++g) {
     const Ghost& gh = ghosts_[ghosts_.size() - n + g];
     if (gh.t >= t) continue;
@@ -186,8 +191,8 @@ void BeanieView::drawBeanie(Panel& p, int i, double x, double y, const sim::Bean
   const double glyph = std::max(1.0, 30.0 * pt_ / (2.2 * body_ * px_per_unit));
   const double L = body_ * glyph;
   const Pose2 pose{x, y, b.theta};
-  const Color c = agentColor(spec_.view, i);
-  const double a = spec_.beanie.beanies[i].a * glyph;
+  const Color c = agentColor(view_, i);
+  const double a = wheel_a_[i] * glyph;
   // body: an egg from behind the wheel to the nose, tinted with the agent colour
   Polygon body;
   body.points = place(pose, eggOutline(1.35 * L, 0.85 * L, 0.62 * L, 72));
@@ -231,7 +236,7 @@ void BeanieView::fillOverlay(Frame& f, const BeanieSample& s) const {
   // title, time, and the nonholonomic momenta of the first few beanies
   Overlay& o = f.overlay;
   o.visible = true;
-  o.title = spec_.title.empty() ? "ambient" : spec_.title;
+  o.title = title_.empty() ? "ambient" : title_;
   o.font_px = std::max(12.0f, 20 * pt_);
   o.lines.push_back("t = " + fixed(s.t, 2) + " s");
   const size_t n = std::min<size_t>(s.beanies.size(), 4);
@@ -246,21 +251,21 @@ Frame BeanieView::build(const BeanieSample& s) const {
   Frame f;
   f.width = width_;
   f.height = height_;
-  f.background = toColor(spec_.view.background);
+  f.background = toColor(view_.background);
   Panel p;
   p.viewport = {0, 0, float(width_), float(height_)};
   p.world = camera(s);
-  if (layer("platform")) drawPlatform(p, s);
-  if (layer("trail")) drawTrails(p, s.t);
-  if (layer("ghosts")) drawGhosts(p, s.t);
-  if (layer("beanie")) {
+  if (layer(scene::Layer::Platform)) drawPlatform(p, s);
+  if (layer(scene::Layer::Trail)) drawTrails(p, s.t);
+  if (layer(scene::Layer::Ghosts)) drawGhosts(p, s.t);
+  if (layer(scene::Layer::Beanie)) {
     for (size_t i = 0; i < s.beanies.size(); ++i) {
       const Eigen::Vector2d c = toView(s, static_cast<int>(i));
       drawBeanie(p, static_cast<int>(i), c.x(), c.y(), s.beanies[i], 1.0f);
     }
   }
   f.panels.push_back(std::move(p));
-  if (spec_.view.overlay && layer("overlay")) fillOverlay(f, s);
+  if (view_.overlay && layer(scene::Layer::Overlay)) fillOverlay(f, s);
   return f;
 }
 

@@ -3,6 +3,7 @@
 // body, wheel a behind the centre of mass, rotor with a mark at φ, trails, ghosts of past poses,
 // and the overlay with t, J_LT and J_RW. World frame by default, platform frame as an option.
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 #include "scene/scene_spec.h"
@@ -30,7 +31,10 @@ struct BeanieExtents {
 
 class BeanieView {
  public:
-  BeanieView(const scene::SceneSpec& spec, int width, int height);
+  // the view options, the system drawn (sizes of the bodies), the overlay's title and the
+  // line/text scale relative to a 1080p frame
+  BeanieView(const scene::ViewSpec& view, const sim::BeanieSystemSpec& model, std::string title,
+             double scale, int width, int height);
 
   // the pre-pass result: fixes the "fit" camera and the plate size
   void setExtents(const BeanieExtents& extents);
@@ -53,10 +57,12 @@ class BeanieView {
   void drawGhosts(Panel& p, double t) const;
   void drawBeanie(Panel& p, int i, double x, double y, const sim::BeaniePose& pose, float alpha) const;
   void fillOverlay(Frame& f, const BeanieSample& s) const;
-  bool layer(const char* name) const;
+  bool layer(scene::Layer l) const;
   Color ground() const;  // what strokes are drawn over: the plate, or the background
 
-  const scene::SceneSpec& spec_;
+  scene::ViewSpec view_;
+  std::string title_;
+  std::vector<double> wheel_a_;                // per beanie: wheel distance a, world units
   int width_, height_;
   bool platform_frame_;
   float pt_;                                   // px per point

@@ -14,20 +14,21 @@ void VortexExtents::add(const sim::VortexState& s) {
   body.add(s.centre().real(), s.centre().imag());
 }
 
-VortexView::VortexView(const scene::SceneSpec& spec, int width, int height)
-    : spec_(spec), width_(width), height_(height), body_frame_(spec.view.frame == "body") {
-  pt_ = scaleFor(height, spec.render.scale).px_per_pt;
+VortexView::VortexView(const scene::ViewSpec& view, const sim::EjectionSpec& ejection,
+                       std::string title, double scale, int width, int height)
+    : view_(view), ejection_(ejection), title_(std::move(title)), width_(width), height_(height),
+      body_frame_(view.frame == scene::ViewFrame::Body) {
+  pt_ = scaleFor(height, scale).px_per_pt;
 }
 
-bool VortexView::layer(const char* name) const {
-  const auto& l = spec_.view.layers;
-  const std::string n(name);
-  if (l.empty()) {
-    if (n == "streamlines") return spec_.view.streamlines;
-    if (n == "colorbar") return spec_.view.arrow_speed_color;
+bool VortexView::layer(scene::Layer l) const {
+  // by default every layer; streamlines and the colour bar when their options ask
+  if (!view_.layers.listed) {
+    if (l == scene::Layer::Streamlines) return view_.streamlines;
+    if (l == scene::Layer::Colorbar) return view_.arrow_speed_color;
     return true;
   }
-  return std::find(l.begin(), l.end(), n) != l.end();
+  return view_.layers.has(l);
 }
 
 void VortexView::setExtents(const VortexExtents& e) { extents_ = e; }
@@ -49,11 +50,11 @@ void VortexView::record(double, const sim::VortexState& s) {
 
 WorldRect VortexView::camera(const sim::VortexState& s, double aspect) const {
   const double R = s.radius();
-  const scene::ViewSpec& v = spec_.view;
+  const scene::CameraSpec& v = view_.camera;
   const double span = v.span > 0 ? v.span : 0;
   if (body_frame_) return centredRect(0, 0, span > 0 ? span : 10 * R, aspect);
-  if (v.camera == "fixed") return centredRect(v.center_x, v.center_y, span > 0 ? span : 10 * R, aspect);
-  if (v.camera == "follow")
+  if (v.mode == scene::CameraMode::Fixed) return centredRect(v.center_x, v.center_y, span > 0 ? span : 10 * R, aspect);
+  if (v.mode == scene::CameraMode::Follow)
     return centredRect(s.centre().real(), s.centre().imag(), span > 0 ? span : 10 * R, aspect);
   // fit: the body's whole path with room for the flow around it
   Extent e = extents_.body;
@@ -69,18 +70,18 @@ void VortexView::drawFlow(Panel& p, const sim::VortexState& s) const {
   const double R = s.radius();
   ArrowGridOptions o;
   const double aspect = double(p.viewport.w) / p.viewport.h;
-  o.nx = spec_.view.arrows_x;
-  o.ny = spec_.view.arrows_y > 0 ? spec_.view.arrows_y : std::max(1, int(std::lround(o.nx / aspect)));
-  o.speed_color = spec_.view.arrow_speed_color;
+  o.nx = view_.arrows_x;
+  o.ny = view_.arrows_y > 0 ? view_.arrows_y : std::max(1, int(std::lround(o.nx / aspect)));
+  o.speed_color = view_.arrow_speed_color;
   o.shaft_px = 1.8f * pt_;
   o.head_px = 8.0f * pt_;
   const auto velocity = [&](std::complex<double> z) { return s.fluidVelocity(z + shift) - U; };
   const auto inside = [&](std::complex<double> z) { return std::abs(z + shift - s.centre()) < 1.04 * R; };
   speed_range_ = addArrowGrid(p.items, p.world, velocity, inside, o);
-  if (layer("streamlines")) {
+  if (layer(scene::Layer::Streamlines)) {
     const auto psi = [&](std::complex<double> z) { return s.streamFunction(z + shift); };
     addContours(p.items, p.world, psi, inside, 240, int(240 / aspect), 24,
-                over(palette::kInk, 0.55f, toColor(spec_.view.background)), 1.1f * pt_);
+                over(palette::kInk, 0.55f, toColor(view_.background)), 1.1f * pt_);
   }
 }
 
@@ -98,7 +99,7 @@ void VortexView::drawTrails(Panel& p) const {
       }
     }
     l.color = over(vortex_positive_[k] ? palette::kPositive : palette::kNegative, 0.45f,
-                   toColor(spec_.view.background));
+                   toColor(view_.background));
     l.width_px = 1.2f * pt_;
     p.items.emplace_back(std::move(l));
   }
@@ -162,7 +163,7 @@ void VortexView::drawPath(Panel& p, const sim::VortexState& s) const {
 
 void VortexView::drawTarget(Panel& p, const sim::VortexState& s) const {
   // a PD controller's set-point as a cross
-  const sim::EjectionSpec& e = spec_.vortex.ejection;
+  const sim::EjectionSpec& e = ejection_;
   if (e.controller != sim::EjectionController::Pd && e.controller != sim::EjectionController::VectorPd) return;
   const Vec2 c = toView(e.target_x, e.target_y, s);
   const float h = float(0.3 * s.radius());
@@ -176,33 +177,33 @@ void VortexView::drawTarget(Panel& p, const sim::VortexState& s) const {
 }
 
 void VortexView::drawPanel(Panel& p, double, const sim::VortexState& s) const {
-  if (layer("flow")) drawFlow(p, s);
-  if (layer("trails")) drawTrails(p);
-  if (layer("body")) drawBody(p, s);
-  if (layer("path")) drawPath(p, s);
-  if (layer("vortices")) drawVortices(p, s);
-  if (layer("path")) drawTarget(p, s);  // on top: the set-point may lie under the body
+  if (layer(scene::Layer::Flow)) drawFlow(p, s);
+  if (layer(scene::Layer::Trails)) drawTrails(p);
+  if (layer(scene::Layer::Body)) drawBody(p, s);
+  if (layer(scene::Layer::Path)) drawPath(p, s);
+  if (layer(scene::Layer::Vortices)) drawVortices(p, s);
+  if (layer(scene::Layer::Path)) drawTarget(p, s);  // on top: the set-point may lie under the body
 }
 
 Frame VortexView::build(double t, const sim::VortexState& s) const {
   Frame f;
   f.width = width_;
   f.height = height_;
-  f.background = toColor(spec_.view.background);
+  f.background = toColor(view_.background);
   Panel p;
   p.viewport = {0, 0, float(width_), float(height_)};
   p.world = camera(s, double(width_) / height_);
   drawPanel(p, t, s);
   f.panels.push_back(std::move(p));
-  if (layer("colorbar") && layer("flow") && speed_range_.first > 0) {
+  if (layer(scene::Layer::Colorbar) && layer(scene::Layer::Flow) && speed_range_.first > 0) {
     const float h = 0.45f * height_, w = 14 * pt_;
     addColorBar(f, {width_ - 90 * pt_, 0.5f * (height_ - h), w, h}, speed_range_.first,
                 speed_range_.second, "|u|", 15 * pt_);
   }
-  if (spec_.view.overlay && layer("overlay")) {
+  if (view_.overlay && layer(scene::Layer::Overlay)) {
     Overlay& o = f.overlay;
     o.visible = true;
-    o.title = spec_.title.empty() ? "ambient" : spec_.title;
+    o.title = title_.empty() ? "ambient" : title_;
     o.font_px = std::max(12.0f, 20 * pt_);
     const sim::VortexDiagnostics d = s.diagnostics();
     o.lines.push_back("t = " + fixed(t, 2));

@@ -2,6 +2,7 @@
 // Drawing the cylinder among point vortices: normalized flow arrows, optional streamlines,
 // vortex trails, vortices coloured by sign (red counter-clockwise, blue clockwise) and sized by
 // |κ|, the body with a heading mark, its path with start (green) and current (red) markers.
+#include <string>
 #include <vector>
 
 #include "scene/scene_spec.h"
@@ -19,7 +20,10 @@ struct VortexExtents {
 
 class VortexView {
  public:
-  VortexView(const scene::SceneSpec& spec, int width, int height);
+  // the view options, the ejection (its target is drawn), the overlay's title and the
+  // line/text scale relative to a 1080p frame
+  VortexView(const scene::ViewSpec& view, const sim::EjectionSpec& ejection, std::string title,
+             double scale, int width, int height);
 
   void setExtents(const VortexExtents& extents);
   // appends the body and vortex positions at time t to the trails (in time order)
@@ -35,7 +39,7 @@ class VortexView {
   std::pair<double, double> speedRange() const { return speed_range_; }
 
  private:
-  bool layer(const char* name) const;
+  bool layer(scene::Layer l) const;
   void drawFlow(Panel& p, const sim::VortexState& s) const;
   void drawTrails(Panel& p) const;
   void drawVortices(Panel& p, const sim::VortexState& s) const;
@@ -44,7 +48,9 @@ class VortexView {
   void drawTarget(Panel& p, const sim::VortexState& s) const;
   Vec2 toView(double x, double y, const sim::VortexState& s) const;
 
-  const scene::SceneSpec& spec_;
+  scene::ViewSpec view_;
+  sim::EjectionSpec ejection_;
+  std::string title_;
   int width_, height_;
   float pt_;
   bool body_frame_;

@@ -17,7 +17,6 @@ using namespace ambient;
 using scene::loadScene;
 using scene::SceneDocument;
 using scene::SceneSpec;
-using scene::SystemKind;
 
 namespace {
 
@@ -94,19 +93,19 @@ background = "#000000"
 TEST_F(SceneLoadTest, ExampleSceneHasItsValues) {
   const SceneSpec s = loadScene(AMBIENT_SOURCE_DIR "/scenes/beanie_passive.toml");
   EXPECT_EQ(s.title, "Chaplygin beanie on a free platform");
-  EXPECT_EQ(s.system, SystemKind::Beanie);
-  ASSERT_EQ(s.beanie.beanies.size(), 1u);
-  ASSERT_EQ(s.beanie.starts.size(), 1u);
-  EXPECT_DOUBLE_EQ(s.beanie.platform.M, 1.0);
-  EXPECT_EQ(s.beanie.platform.drive, sim::PlatformDrive::Free);
-  EXPECT_DOUBLE_EQ(s.beanie.starts[0].phi, 1.0);
+  EXPECT_EQ(s.system, "beanie");
+  ASSERT_EQ(s.beanie().beanies.size(), 1u);
+  ASSERT_EQ(s.beanie().starts.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.beanie().platform.M, 1.0);
+  EXPECT_EQ(s.beanie().platform.drive, sim::PlatformDrive::Free);
+  EXPECT_DOUBLE_EQ(s.beanie().starts[0].phi, 1.0);
   EXPECT_DOUBLE_EQ(s.simulate.t_end, 30.0);
   EXPECT_DOUBLE_EQ(s.simulate.rtol, 1e-9);
   EXPECT_DOUBLE_EQ(s.simulate.atol, 1e-11);
   EXPECT_EQ(s.render.width, 1280);
   EXPECT_EQ(s.render.height, 720);
   EXPECT_DOUBLE_EQ(s.render.duration, 12.0);
-  EXPECT_EQ(s.view.frame, "world");
+  EXPECT_EQ(s.view.frame, scene::ViewFrame::World);
   EXPECT_FALSE(s.sweep.present);
   EXPECT_TRUE(s.overrides.empty());
 }
@@ -114,24 +113,24 @@ TEST_F(SceneLoadTest, ExampleSceneHasItsValues) {
 // every section's values arrive in the spec, integers accepted as numbers
 TEST_F(SceneLoadTest, AllBeanieSectionsAreRead) {
   const SceneSpec s = loadScene(write("two.toml", kTwoBeanies));
-  const auto& p = s.beanie.platform;
+  const auto& p = s.beanie().platform;
   EXPECT_DOUBLE_EQ(p.M, 3.5);
   EXPECT_EQ(p.drive, sim::PlatformDrive::Servo);
   EXPECT_DOUBLE_EQ(p.amplitude, 0.25);
   EXPECT_DOUBLE_EQ(p.omega, 2.0);
   EXPECT_EQ(p.target, 1);  // 1-based in the file, 0-based in the model
-  ASSERT_EQ(s.beanie.beanies.size(), 2u);
-  EXPECT_DOUBLE_EQ(s.beanie.beanies[0].m, 2.0);
-  EXPECT_DOUBLE_EQ(s.beanie.beanies[0].B, 0.5);
-  EXPECT_DOUBLE_EQ(s.beanie.beanies[0].C, 0.75);
-  EXPECT_DOUBLE_EQ(s.beanie.beanies[0].a, 0.3);
-  EXPECT_DOUBLE_EQ(s.beanie.beanies[0].k, 4.0);
-  EXPECT_DOUBLE_EQ(s.beanie.beanies[1].m, 1.5);
-  EXPECT_DOUBLE_EQ(s.beanie.beanies[1].B, sim::BeanieParams{}.B);  // default kept
-  EXPECT_DOUBLE_EQ(s.beanie.starts[1].x, 1.0);
-  EXPECT_DOUBLE_EQ(s.beanie.starts[1].y, -2.0);
-  EXPECT_DOUBLE_EQ(s.beanie.starts[1].theta, 0.5);
-  EXPECT_DOUBLE_EQ(s.beanie.starts[1].phid, 3.0);
+  ASSERT_EQ(s.beanie().beanies.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.beanie().beanies[0].m, 2.0);
+  EXPECT_DOUBLE_EQ(s.beanie().beanies[0].B, 0.5);
+  EXPECT_DOUBLE_EQ(s.beanie().beanies[0].C, 0.75);
+  EXPECT_DOUBLE_EQ(s.beanie().beanies[0].a, 0.3);
+  EXPECT_DOUBLE_EQ(s.beanie().beanies[0].k, 4.0);
+  EXPECT_DOUBLE_EQ(s.beanie().beanies[1].m, 1.5);
+  EXPECT_DOUBLE_EQ(s.beanie().beanies[1].B, sim::BeanieParams{}.B);  // default kept
+  EXPECT_DOUBLE_EQ(s.beanie().starts[1].x, 1.0);
+  EXPECT_DOUBLE_EQ(s.beanie().starts[1].y, -2.0);
+  EXPECT_DOUBLE_EQ(s.beanie().starts[1].theta, 0.5);
+  EXPECT_DOUBLE_EQ(s.beanie().starts[1].phid, 3.0);
 
   // colours from hex and from arrays, labels per beanie
   ASSERT_EQ(s.view.palette.size(), 2u);
@@ -155,13 +154,17 @@ TEST_F(SceneLoadTest, AllBeanieSectionsAreRead) {
   EXPECT_EQ(s.render.crf, 28);
   EXPECT_EQ(s.render.preset, "medium");
   EXPECT_EQ(s.render.msaa, 4);
-  EXPECT_EQ(s.render.png, "small");
-  EXPECT_EQ(s.view.frame, "platform");
-  EXPECT_EQ(s.view.camera, "fixed");
-  EXPECT_DOUBLE_EQ(s.view.center_x, 1.5);
-  EXPECT_DOUBLE_EQ(s.view.center_y, -0.5);
-  EXPECT_DOUBLE_EQ(s.view.span, 8.0);
-  EXPECT_EQ(s.view.layers, (std::vector<std::string>{"platform", "beanie"}));
+  EXPECT_EQ(s.render.png, scene::PngLevel::Small);
+  EXPECT_EQ(s.view.frame, scene::ViewFrame::Platform);
+  EXPECT_EQ(s.view.camera.mode, scene::CameraMode::Fixed);
+  EXPECT_DOUBLE_EQ(s.view.camera.center_x, 1.5);
+  EXPECT_DOUBLE_EQ(s.view.camera.center_y, -0.5);
+  EXPECT_DOUBLE_EQ(s.view.camera.span, 8.0);
+  EXPECT_TRUE(s.view.layers.listed);
+  EXPECT_TRUE(s.view.layers.has(scene::Layer::Platform));
+  EXPECT_TRUE(s.view.layers.has(scene::Layer::Beanie));
+  EXPECT_FALSE(s.view.layers.has(scene::Layer::Trail));
+  EXPECT_EQ(s.view.layers.on.count(), 2u);
   EXPECT_EQ(s.view.ghosts, 3);
   EXPECT_FALSE(s.view.overlay);
   EXPECT_FLOAT_EQ(s.view.background.r, 0.0f);
@@ -171,16 +174,16 @@ TEST_F(SceneLoadTest, AllBeanieSectionsAreRead) {
 TEST_F(SceneLoadTest, MissingSectionsTakeDefaults) {
   const SceneSpec s = loadScene(write("min.toml", "[scene]\n[[beanie]]\n"));
   const SceneSpec d;
-  EXPECT_EQ(s.system, SystemKind::Beanie);
+  EXPECT_EQ(s.system, "beanie");
   EXPECT_EQ(s.title, "");
   EXPECT_DOUBLE_EQ(s.simulate.t_end, d.simulate.t_end);
   EXPECT_DOUBLE_EQ(s.simulate.rtol, d.simulate.rtol);
   EXPECT_EQ(s.render.width, d.render.width);
   EXPECT_EQ(s.render.preset, d.render.preset);
   EXPECT_FALSE(s.render.at.has_value());
-  EXPECT_EQ(s.beanie.platform.drive, sim::PlatformDrive::Free);
-  EXPECT_EQ(s.beanie.platform.target, 0);
-  EXPECT_DOUBLE_EQ(s.beanie.beanies.at(0).m, sim::BeanieParams{}.m);
+  EXPECT_EQ(s.beanie().platform.drive, sim::PlatformDrive::Free);
+  EXPECT_EQ(s.beanie().platform.target, 0);
+  EXPECT_DOUBLE_EQ(s.beanie().beanies.at(0).m, sim::BeanieParams{}.m);
 }
 
 // the vortex system reads its own sections; the body mass defaults to pi R^2
@@ -203,19 +206,19 @@ schedule = [{t = 1, gamma = 0.5, alpha = 0.1}, {t = 2, gamma = -0.5}]
 [view]
 layers = ["flow", "vortices"]
 )"));
-  EXPECT_EQ(s.system, SystemKind::Vortex);
-  EXPECT_DOUBLE_EQ(s.vortex.body.R, 2.0);
-  EXPECT_NEAR(s.vortex.body.m, M_PI * 4, 1e-12);
-  EXPECT_DOUBLE_EQ(s.vortex.body.u, 0.5);
-  ASSERT_EQ(s.vortex.vortices.size(), 2u);
-  EXPECT_DOUBLE_EQ(s.vortex.vortices[0].kappa, -0.5);
-  EXPECT_DOUBLE_EQ(s.vortex.vortices[1].x, -4.0);
-  EXPECT_DOUBLE_EQ(s.vortex.vortices[1].kappa, 1.0);
-  EXPECT_EQ(s.vortex.ejection.controller, sim::EjectionController::Schedule);
-  ASSERT_EQ(s.vortex.ejection.schedule.size(), 2u);
-  EXPECT_DOUBLE_EQ(s.vortex.ejection.schedule[1].t, 2.0);
-  EXPECT_DOUBLE_EQ(s.vortex.ejection.schedule[1].gamma, -0.5);
-  EXPECT_TRUE(s.beanie.beanies.empty());
+  EXPECT_EQ(s.system, "vortex");
+  EXPECT_DOUBLE_EQ(s.vortex().body.R, 2.0);
+  EXPECT_NEAR(s.vortex().body.m, M_PI * 4, 1e-12);
+  EXPECT_DOUBLE_EQ(s.vortex().body.u, 0.5);
+  ASSERT_EQ(s.vortex().vortices.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.vortex().vortices[0].kappa, -0.5);
+  EXPECT_DOUBLE_EQ(s.vortex().vortices[1].x, -4.0);
+  EXPECT_DOUBLE_EQ(s.vortex().vortices[1].kappa, 1.0);
+  EXPECT_EQ(s.vortex().ejection.controller, sim::EjectionController::Schedule);
+  ASSERT_EQ(s.vortex().ejection.schedule.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.vortex().ejection.schedule[1].t, 2.0);
+  EXPECT_DOUBLE_EQ(s.vortex().ejection.schedule[1].gamma, -0.5);
+  EXPECT_THROW(s.beanie(), std::bad_any_cast);  // the model is the vortex system's
 }
 
 // linspace includes both ends; the parameter keeps its location for later errors
@@ -240,12 +243,12 @@ linspace = [0.5, 2.5, 5]
 TEST_F(SceneLoadTest, SetOverridesNumbersAndBeanieByIndex) {
   const std::string path = write("two.toml", kTwoBeanies);
   const SceneSpec s = loadScene(path, {"platform.M=2.5", "beanie.1.phi=0.8", "beanie.2.m=7"});
-  EXPECT_DOUBLE_EQ(s.beanie.platform.M, 2.5);
-  EXPECT_DOUBLE_EQ(s.beanie.starts[0].phi, 0.8);
-  EXPECT_DOUBLE_EQ(s.beanie.beanies[1].m, 7.0);
+  EXPECT_DOUBLE_EQ(s.beanie().platform.M, 2.5);
+  EXPECT_DOUBLE_EQ(s.beanie().starts[0].phi, 0.8);
+  EXPECT_DOUBLE_EQ(s.beanie().beanies[1].m, 7.0);
   // the untouched values stay as in the file
-  EXPECT_DOUBLE_EQ(s.beanie.beanies[0].m, 2.0);
-  EXPECT_DOUBLE_EQ(s.beanie.starts[1].phi, 0.0);
+  EXPECT_DOUBLE_EQ(s.beanie().beanies[0].m, 2.0);
+  EXPECT_DOUBLE_EQ(s.beanie().starts[1].phi, 0.0);
   EXPECT_EQ(s.overrides.size(), 3u);
   EXPECT_EQ(s.overrides[1], "beanie.1.phi=0.8");
 }
@@ -258,11 +261,12 @@ TEST_F(SceneLoadTest, SetOverridesOtherTypes) {
                                        "view.layers=[\"trail\"]", "simulate.t_end=3",
                                        "beanie.2.label=right"});
   EXPECT_EQ(s.render.preset, "slow");
-  EXPECT_EQ(s.beanie.platform.drive, sim::PlatformDrive::Holonomic);
+  EXPECT_EQ(s.beanie().platform.drive, sim::PlatformDrive::Holonomic);
   EXPECT_TRUE(s.view.overlay);
-  EXPECT_DOUBLE_EQ(s.view.center_x, 4.0);
-  EXPECT_DOUBLE_EQ(s.view.center_y, 5.5);
-  EXPECT_EQ(s.view.layers, std::vector<std::string>{"trail"});
+  EXPECT_DOUBLE_EQ(s.view.camera.center_x, 4.0);
+  EXPECT_DOUBLE_EQ(s.view.camera.center_y, 5.5);
+  EXPECT_TRUE(s.view.layers.has(scene::Layer::Trail));
+  EXPECT_EQ(s.view.layers.on.count(), 1u);
   EXPECT_DOUBLE_EQ(s.simulate.t_end, 3.0);
   EXPECT_EQ(s.view.labels.at(1), "right");
 }
@@ -278,7 +282,7 @@ TEST_F(SceneLoadTest, SetAddsMissingKeysAndSections) {
 // later overrides of the same key win
 TEST_F(SceneLoadTest, LaterSetWins) {
   const SceneSpec s = loadScene(write("two.toml", kTwoBeanies), {"platform.M=2", "platform.M=9"});
-  EXPECT_DOUBLE_EQ(s.beanie.platform.M, 9.0);
+  EXPECT_DOUBLE_EQ(s.beanie().platform.M, 9.0);
 }
 
 // one parsed document serves many specs (sweeps); overrides never leak into the next one
@@ -286,8 +290,8 @@ TEST_F(SceneLoadTest, DocumentIsReusable) {
   const SceneDocument doc(write("two.toml", kTwoBeanies));
   const SceneSpec a = doc.spec({"platform.omega=5"});
   const SceneSpec b = doc.spec();
-  EXPECT_DOUBLE_EQ(a.beanie.platform.omega, 5.0);
-  EXPECT_DOUBLE_EQ(b.beanie.platform.omega, 2.0);
+  EXPECT_DOUBLE_EQ(a.beanie().platform.omega, 5.0);
+  EXPECT_DOUBLE_EQ(b.beanie().platform.omega, 2.0);
   EXPECT_EQ(doc.path(), (dir_ / "two.toml").string());
   EXPECT_EQ(b.path, doc.path());
 }

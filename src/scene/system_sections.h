@@ -1,0 +1,32 @@
+#pragma once
+// What scene/ needs to know of a physical system: its name in [scene] system = "...", the
+// sections it reads into SceneSpec::model, the [view] layers it draws and what its [figure]
+// panels and [sweep]s default to. beanie and vortex are registered here; another system adds
+// its own entry (study::registerSystem does, as part of the system's one registration).
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "scene/scene_spec.h"
+
+namespace ambient::scene {
+
+class Section;
+
+struct SystemSections {
+  std::string name;                       // [scene] system = name
+  std::vector<std::string> layers;        // the [view] layers it draws
+  std::string default_panel = "timeseries";  // a [[figure.panel]]'s kind when none is given
+  bool sweep_metrics = false;             // [sweep] metrics are defined for it
+  // reads the system's own sections from the top table into spec.model (throws SceneError)
+  std::function<void(Section& top, SceneSpec& spec)> read;
+};
+
+// Adds (or replaces) the entry of `s.name`.
+void registerSystemSections(SystemSections s);
+// nullptr for an unknown name
+const SystemSections* findSystemSections(const std::string& name);
+// every registered name, in registration order (beanie, vortex, then others)
+std::vector<std::string> systemNames();
+
+}  // namespace ambient::scene

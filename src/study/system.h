@@ -1,0 +1,55 @@
+#pragma once
+// The system interface: one registration per physical system. An entry says how scene/ reads
+// it (scene/system_sections.h) and how the study layer runs, samples, animates, plots and
+// measures it; nothing else in the program branches on the system. beanie and vortex are
+// registered here; another system (a test's, a new model) calls registerSystem once before
+// loading its scenes.
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "scene/scene_spec.h"
+#include "scene/system_sections.h"
+#include "study/animation.h"
+#include "study/run_sampler.h"
+#include "study/timeline.h"
+
+namespace ambient::study {
+
+struct PanelContext;
+struct PanelPlot;
+struct PanelRun;
+
+// a simulation of any system, advanced by dense output (exact times, whatever the stops)
+class SystemRun {
+ public:
+  virtual ~SystemRun() = default;
+  virtual bool advanceTo(double t) = 0;   // false on failure; failure() says when and why
+  virtual std::string failure() const = 0;
+  virtual long rhsEvaluations() const = 0;
+};
+
+struct SystemEntry {
+  scene::SystemSections sections;   // name, sections, layers, defaults
+  std::function<std::unique_ptr<SystemRun>(const scene::SceneSpec&)> run;
+  // the CSV columns of `ambient simulate`, and what figure time series plot
+  std::function<std::unique_ptr<RunSampler>(const scene::SceneSpec&)> sampler;
+  std::function<std::unique_ptr<Animation>(const scene::SceneSpec&, const Timeline&, int width,
+                                           int height)> animation;
+  // optional (empty: the panel kind or the metric is refused for this system)
+  std::function<PanelPlot(const PanelContext&, const std::vector<PanelRun>&)> paths_panel;
+  std::function<PanelPlot(const PanelContext&)> snapshot_panel;
+  std::function<std::vector<std::string>(const scene::SceneSpec&)> metric_columns;
+  std::function<std::vector<double>(const scene::SceneSpec&)> metric;
+};
+
+// Adds (or replaces) a system, its scene part included.
+void registerSystem(SystemEntry entry);
+// The entry of spec.system. Throws UsageError for a name nobody registered.
+const SystemEntry& systemOf(const scene::SceneSpec& spec);
+
+// a run's progress to t, or SimulationError naming the scene, the time and why
+void advanceOrThrow(SystemRun& run, double t, const std::string& scene_path);
+
+}  // namespace ambient::study
