@@ -268,7 +268,8 @@ void benchVortex() {
     y.push_back((i % 2 ? 0.3 : -0.3));
     k.push_back(i % 2 ? -0.5 : 0.5);
   }
-  const sim::VortexState s(spec.vortex().body, {0, 0}, 0, {0.1, 0}, x, y, k);
+  viz::VortexHistory history;
+  history.add({0, sim::VortexState(spec.vortex().body, {0, 0}, 0, {0.1, 0}, x, y, k)});
   viz::VortexView view(spec.view, spec.vortex().ejection, spec.title, spec.render.scale, 1920, 1080);
   setenv("LP_NUM_THREADS", "0", 0);  // as a video render: rasterize on this thread
   render::Renderer renderer({1920, 1080, 0});
@@ -277,7 +278,7 @@ void benchVortex() {
   const int reps = 30;
   for (int i = 0; i < reps; ++i) {
     const auto t0 = Clock::now();
-    const viz::Frame f = view.build(0, s);
+    const viz::Frame f = view.build(history, 0);
     build += msSince(t0);
     const auto t1 = Clock::now();
     renderer.draw(f, img);

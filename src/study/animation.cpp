@@ -16,6 +16,7 @@ struct BeanieSystem {
   using Run = sim::BeanieRun;
   using View = viz::BeanieView;
   using Extents = viz::BeanieExtents;
+  using Sample = viz::BeanieSample;
   static std::unique_ptr<Run> makeRun(const scene::SceneSpec& s) {
     return std::make_unique<Run>(s.beanie(), s.simulate.integrator());
   }
@@ -26,14 +27,14 @@ struct BeanieSystem {
     return viz::sampleBeanies(r.system(), r.time(), r.state());
   }
   static void addExtent(Extents& e, const Run& r) { e.add(sample(r)); }
-  static void record(View& v, const Run& r) { v.record(sample(r)); }
-  static viz::Frame build(const View& v, const Run& r) { return v.build(sample(r)); }
+  static viz::Frame build(const View& v, const viz::BeanieHistory& h, double t) { return v.build(h, t); }
 };
 
 struct VortexSystem {
   using Run = sim::VortexRun;
   using View = viz::VortexView;
   using Extents = viz::VortexExtents;
+  using Sample = viz::VortexSample;
   static std::unique_ptr<Run> makeRun(const scene::SceneSpec& s) {
     return std::make_unique<Run>(s.vortex(), s.simulate.integrator());
   }
@@ -41,8 +42,8 @@ struct VortexSystem {
     return View(s.view, s.vortex().ejection, s.title, s.render.scale, w, h);
   }
   static void addExtent(Extents& e, const Run& r) { e.add(r.state()); }
-  static void record(View& v, const Run& r) { v.record(r.time(), r.state()); }
-  static viz::Frame build(const View& v, const Run& r) { return v.build(r.time(), r.state()); }
+  static Sample sample(const Run& r) { return {r.time(), r.state()}; }
+  static viz::Frame build(const View& v, const viz::VortexHistory& h, double t) { return v.build(h, t); }
 };
 
 }  // namespace

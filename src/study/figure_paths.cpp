@@ -185,13 +185,14 @@ PanelPlot vortexSnapshotPanel(const PanelContext& ctx) {
   auto view = std::make_shared<viz::VortexView>(spec->view, spec->vortex().ejection, spec->title,
                                                 spec->render.scale, 1, 1);
   view->setPointScale(0.5f * ctx.px_per_pt);
-  auto run = std::make_shared<sim::VortexRun>(spec->vortex(), spec->simulate.integrator());
+  sim::VortexRun run(spec->vortex(), spec->simulate.integrator());
+  auto history = std::make_shared<viz::VortexHistory>();
   viz::VortexExtents extents;
   for (double t : sampleTimes(0, at, 600)) {
-    if (!run->advanceTo(t))
-      throw SimulationError("simulation of " + spec->path + " failed: " + run->status().message);
-    view->record(t, run->state());
-    extents.add(run->state());
+    if (!run.advanceTo(t))
+      throw SimulationError("simulation of " + spec->path + " failed: " + run.status().message);
+    history->add({t, run.state()});
+    extents.add(run.state());
   }
   view->setExtents(extents);
 
@@ -200,15 +201,15 @@ PanelPlot vortexSnapshotPanel(const PanelContext& ctx) {
   out.plot.axes = panelAxes(ctx.panel);
   out.plot.axes.equal_aspect = true;
   out.plot.axes.grid = false;
-  const viz::WorldRect cam = view->camera(run->state(), 0.85 * ctx.aspect);
+  const viz::WorldRect cam = view->camera(run.state(), 0.85 * ctx.aspect);
   if (!out.plot.axes.xlim) out.plot.axes.xlim = std::make_pair(cam.xmin, cam.xmax);
   if (!out.plot.axes.ylim) out.plot.axes.ylim = std::make_pair(cam.ymin, cam.ymax);
   if (out.plot.axes.title.empty()) out.plot.axes.title = "t = " + viz::fixed(at, 2);
-  out.underlay = [spec, view, run, at](viz::Frame& frame, const viz::PlotArea& area) {
+  out.underlay = [spec, view, history, at](viz::Frame& frame, const viz::PlotArea& area) {
     viz::Panel p;
     p.viewport = area.area;
     p.world = area.world;
-    view->drawPanel(p, at, run->state());
+    view->drawPanel(p, *history, at);
     auto& items = frame.panels[area.panel].items;
     items.insert(items.begin(), p.items.begin(), p.items.end());
   };

@@ -1,13 +1,15 @@
 #pragma once
 // The animation of one system, generic over it: a simulation run sampled on the timeline's
-// trail grid, a view that records every sample and draws a frame. A System provides
-//   Run, View, Extents;  makeRun(spec);  makeView(spec, w, h);  addExtent(extents, run);  record(view, run);
-//   build(view, run)  (the picture at run.time()).
+// trail grid into a history, and a view that draws the frame at t from that history. A System
+// provides
+//   Run, View, Extents, Sample;  makeRun(spec);  makeView(spec, w, h);  addExtent(extents, run);
+//   sample(run) (the Sample at run.time());  build(view, history, t).
 #include <algorithm>
 #include <memory>
 
 #include "study/animation.h"
 #include "study/errors.h"
+#include "viz/history.h"
 
 namespace ambient::study {
 
@@ -24,7 +26,7 @@ class GridAnimation : public Animation {
     typename System::Extents extents;
     for (long k = 0;; ++k) {
       const double t = std::min(timeline_.sampleTime(k), t_last);
-      advance(t);
+      advance(*run_, t);
       System::addExtent(extents, *run_);
       if (t >= t_last) break;
     }
@@ -33,20 +35,26 @@ class GridAnimation : public Animation {
   }
 
   viz::Frame frameAt(double t) override {
-    // record every grid sample up to t, then t itself when it falls between grid points
-    for (;; ++next_sample_) {
-      const double ts = timeline_.sampleTime(next_sample_);
-      if (ts > t) break;
-      advance(ts);
-      System::record(view_, *run_);
-      last_t_ = ts;
+    if (t > history_.lastTime()) {
+      // ahead: every grid sample up to t, then t itself when it falls between grid points
+      for (;; ++next_sample_) {
+        const double ts = timeline_.sampleTime(next_sample_);
+        if (ts > t) break;
+        advance(*run_, ts);
+        history_.add(System::sample(*run_));
+      }
+      if (history_.lastTime() != t) {
+        advance(*run_, t);
+        history_.add(System::sample(*run_));
+      }
+    } else if (!history_.at(t)) {
+      // back, between samples: a fresh run to t (dense output: the same state)
+      auto run = System::makeRun(spec_);
+      advance(*run, t);
+      history_.add(System::sample(*run));
+      rhs_total_ += run->rhsEvaluations();
     }
-    if (last_t_ != t) {
-      advance(t);
-      System::record(view_, *run_);
-      last_t_ = t;
-    }
-    return System::build(view_, *run_);
+    return System::build(view_, history_, t);
   }
 
   long rhsEvaluations() const override { return rhs_total_ + run_->rhsEvaluations(); }
@@ -56,21 +64,21 @@ class GridAnimation : public Animation {
     if (run_) rhs_total_ += run_->rhsEvaluations();
     run_ = System::makeRun(spec_);
     next_sample_ = 0;
-    last_t_ = -1;
+    history_.clear();
   }
 
-  void advance(double t) {
-    if (!run_->advanceTo(t))
-      throw SimulationError("simulation of " + spec_.path + " failed: " + run_->status().message);
+  void advance(typename System::Run& run, double t) {
+    if (!run.advanceTo(t))
+      throw SimulationError("simulation of " + spec_.path + " failed: " + run.status().message);
   }
 
   scene::SceneSpec spec_;
   Timeline timeline_;
   typename System::View view_;
   std::unique_ptr<typename System::Run> run_;
+  viz::History<typename System::Sample> history_;
   long next_sample_ = 0;
   long rhs_total_ = 0;
-  double last_t_ = -1;
 };
 
 }  // namespace ambient::study

@@ -37,7 +37,6 @@ BeanieView::BeanieView(const scene::ViewSpec& view, const sim::BeanieSystemSpec&
     wheel_a_.push_back(b.a);
   }
   if (body_ <= 0) body_ = 1;
-  trails_.resize(model.beanies.size());
 }
 
 bool BeanieView::layer(scene::Layer l) const {
@@ -59,20 +58,6 @@ Eigen::Vector2d BeanieView::platformOffset(const Eigen::Vector2d& platform) cons
 Eigen::Vector2d BeanieView::toView(const BeanieSample& s, int i) const {
   const sim::BeaniePose& b = s.beanies[i];
   return Eigen::Vector2d(b.x, b.y) + platformOffset(s.platform);
-}
-
-void BeanieView::record(const BeanieSample& s) {
-  // trails in the view frame; ghosts every ghost_interval seconds
-  for (size_t i = 0; i < s.beanies.size(); ++i) {
-    const Eigen::Vector2d p = toView(s, static_cast<int>(i));
-    trails_[i].push_back({float(p.x()), float(p.y())});
-  }
-  trail_t_.push_back(s.t);
-  if (view_.ghosts > 0) {
-    const double every = view_.ghost_interval;
-    if (ghosts_.empty() || s.t >= ghosts_.back().t + every - 1e-9)
-      ghosts_.push_back({s.t, s.beanies, s.platform});
-  }
 }
 
 WorldRect BeanieView::camera(const BeanieSample& s) const {
@@ -148,16 +133,20 @@ void BeanieView::drawPlatform(Panel& p, const BeanieSample& s) const {
   p.items.emplace_back(std::move(border));
 }
 
-void BeanieView::drawTrails(Panel& p, double t) const {
-  // whole-run trails are solid; a finite trail fades out towards its tail
+void BeanieView::drawTrails(Panel& p, const BeanieHistory& h, double t) const {
+  // the samples up to t in the view frame; whole-run trails are solid, a finite trail fades out
+  // towards its tail
   const double window = view_.trail;
-  for (size_t i = 0; i < trails_.size(); ++i) {
-    size_t first = 0;
-    if (window > 0)
-      first = std::lower_bound(trail_t_.begin(), trail_t_.end(), t - window) - trail_t_.begin();
-    if (trails_[i].size() < first + 2) continue;
+  const size_t last = h.countUpTo(t);
+  const size_t first = window > 0 ? h.firstFrom(t - window) : 0;
+  if (last < first + 2) return;
+  for (size_t i = 0; i < wheel_a_.size(); ++i) {
     Polyline l;
-    l.points.assign(trails_[i].begin() + first, trails_[i].end());
+    l.points.reserve(last - first);
+    for (size_t k = first; k < last; ++k) {
+      const Eigen::Vector2d c = toView(h[k], static_cast<int>(i));
+      l.points.push_back({float(c.x()), float(c.y())});
+    }
     l.color = agentColor(view_, static_cast<int>(i));
     l.width_px = 2.5f * pt_;
     if (window > 0) {
@@ -169,11 +158,17 @@ void BeanieView::drawTrails(Panel& p, double t) const {
   }
 }
 
-void BeanieView::drawGhosts(Panel& p, double t) const {
-  // the last `ghosts` recorded poses, fainter the older they are
-  const int n = std::min<int>(view_.ghosts, static_cast<int>(ghosts_.size()));
+void BeanieView::drawGhosts(Panel& p, const BeanieHistory& h, double t) const {
+  // a ghost every ghost_interval seconds from the first sample on; the last `ghosts` before t,
+  // fainter the older they are
+  if (view_.ghosts <= 0) return;
+  std::vector<const BeanieSample*> ghosts;
+  const size_t last = h.countUpTo(t);
+  for (size_t k = 0; k < last; ++k)
+    if (ghosts.empty() || h[k].t >= ghosts.back()->t + view_.ghost_interval - 1e-9) ghosts.push_back(&h[k]);
+  const int n = std::min<int>(view_.ghosts, static_cast<int>(ghosts.size()));
   for (int g = 0; g < n; ++g) {
-    const Ghost& gh = ghosts_[ghosts_.size() - n + g];
+    const BeanieSample& gh = *ghosts[ghosts.size() - n + g];
     if (gh.t >= t) continue;
     const float alpha = 0.12f + 0.25f * float(g + 1) / float(n);
     const Eigen::Vector2d o = platformOffset(gh.platform);
@@ -247,7 +242,8 @@ void BeanieView::fillOverlay(Frame& f, const BeanieSample& s) const {
   }
 }
 
-Frame BeanieView::build(const BeanieSample& s) const {
+Frame BeanieView::build(const BeanieHistory& h, double t) const {
+  const BeanieSample& s = *h.at(t);
   Frame f;
   f.width = width_;
   f.height = height_;
@@ -256,8 +252,8 @@ Frame BeanieView::build(const BeanieSample& s) const {
   p.viewport = {0, 0, float(width_), float(height_)};
   p.world = camera(s);
   if (layer(scene::Layer::Platform)) drawPlatform(p, s);
-  if (layer(scene::Layer::Trail)) drawTrails(p, s.t);
-  if (layer(scene::Layer::Ghosts)) drawGhosts(p, s.t);
+  if (layer(scene::Layer::Trail)) drawTrails(p, h, t);
+  if (layer(scene::Layer::Ghosts)) drawGhosts(p, h, t);
   if (layer(scene::Layer::Beanie)) {
     for (size_t i = 0; i < s.beanies.size(); ++i) {
       const Eigen::Vector2d c = toView(s, static_cast<int>(i));

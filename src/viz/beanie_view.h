@@ -2,6 +2,8 @@
 // Drawing beanies on a platform: the plate with its grid (so its recoil shows), each beanie's
 // body, wheel a behind the centre of mass, rotor with a mark at φ, trails, ghosts of past poses,
 // and the overlay with t, J_LT and J_RW. World frame by default, platform frame as an option.
+// The picture at t is built from the run's history (the animation owns it): trails and ghosts
+// are the samples before t.
 #include <Eigen/Core>
 #include <string>
 #include <vector>
@@ -10,6 +12,7 @@
 #include "sim/beanie_system.h"
 #include "viz/camera.h"
 #include "viz/frame.h"
+#include "viz/history.h"
 
 namespace ambient::viz {
 
@@ -21,6 +24,7 @@ struct BeanieSample {
   sim::BeanieDiagnostics diag;
 };
 BeanieSample sampleBeanies(const sim::BeanieSystem& system, double t, const Eigen::VectorXd& y);
+using BeanieHistory = History<BeanieSample>;
 
 // the region a run visits, gathered in a cheap pre-pass so the camera can stay still
 struct BeanieExtents {
@@ -38,23 +42,17 @@ class BeanieView {
 
   // the pre-pass result: fixes the "fit" camera and the plate size
   void setExtents(const BeanieExtents& extents);
-  // appends one sample to the trails and ghosts; call in time order, at least once per frame
-  void record(const BeanieSample& s);
-  // the picture at sample s (s should be the last recorded sample)
-  Frame build(const BeanieSample& s) const;
+  // the picture at time t, which `history` must hold a sample at; trails and ghosts are its
+  // samples up to t
+  Frame build(const BeanieHistory& history, double t) const;
 
  private:
-  struct Ghost {
-    double t;
-    std::vector<sim::BeaniePose> beanies;
-    Eigen::Vector2d platform;
-  };
   Eigen::Vector2d toView(const BeanieSample& s, int i) const;        // beanie centre in the view frame
   Eigen::Vector2d platformOffset(const Eigen::Vector2d& platform) const;  // plate origin in the view frame
   WorldRect camera(const BeanieSample& s) const;
   void drawPlatform(Panel& p, const BeanieSample& s) const;
-  void drawTrails(Panel& p, double t) const;
-  void drawGhosts(Panel& p, double t) const;
+  void drawTrails(Panel& p, const BeanieHistory& h, double t) const;
+  void drawGhosts(Panel& p, const BeanieHistory& h, double t) const;
   void drawBeanie(Panel& p, int i, double x, double y, const sim::BeaniePose& pose, float alpha) const;
   void fillOverlay(Frame& f, const BeanieSample& s) const;
   bool layer(scene::Layer l) const;
@@ -68,9 +66,6 @@ class BeanieView {
   float pt_;                                   // px per point
   double body_;                                // body length scale, world units
   BeanieExtents extents_;
-  std::vector<std::vector<Vec2>> trails_;      // per beanie, view frame
-  std::vector<double> trail_t_;                // sample times of the trail points
-  std::vector<Ghost> ghosts_;
 };
 
 }  // namespace ambient::viz

@@ -39,14 +39,18 @@ Vec2 VortexView::toView(double x, double y, const sim::VortexState& s) const {
   return {float(x), float(y)};
 }
 
-void VortexView::record(double, const sim::VortexState& s) {
-  body_path_.push_back({float(s.centre().real()), float(s.centre().imag())});
-  for (int k = static_cast<int>(vortex_paths_.size()); k < s.size(); ++k) {
-    vortex_paths_.emplace_back();
-    vortex_positive_.push_back(s.kappa()[k] >= 0);
-  }
-  for (int k = 0; k < s.size(); ++k) vortex_paths_[k].push_back({float(s.x()[k]), float(s.y()[k])});
+namespace {
+
+// the body's centre in samples [0, last), world
+std::vector<Vec2> bodyPath(const VortexHistory& h, size_t last) {
+  std::vector<Vec2> path;
+  path.reserve(last);
+  for (size_t i = 0; i < last; ++i)
+    path.push_back({float(h[i].state.centre().real()), float(h[i].state.centre().imag())});
+  return path;
 }
+
+}  // namespace
 
 WorldRect VortexView::camera(const sim::VortexState& s, double aspect) const {
   const double R = s.radius();
@@ -85,20 +89,29 @@ void VortexView::drawFlow(Panel& p, const sim::VortexState& s) const {
   }
 }
 
-void VortexView::drawTrails(Panel& p) const {
-  // thin, faint paths of every vortex, coloured by sign
-  for (size_t k = 0; k < vortex_paths_.size(); ++k) {
-    if (vortex_paths_[k].size() < 2) continue;
+void VortexView::drawTrails(Panel& p, const VortexHistory& h, size_t last) const {
+  // thin, faint paths of every vortex over samples [0, last), from the sample it first appears
+  // in, coloured by the sign of its κ there
+  std::vector<size_t> born;  // per vortex: the first sample holding it
+  for (size_t i = 0; i < last; ++i)
+    while (born.size() < static_cast<size_t>(h[i].state.size())) born.push_back(i);
+  const std::vector<Vec2> body = body_frame_ ? bodyPath(h, last) : std::vector<Vec2>{};
+  for (size_t k = 0; k < born.size(); ++k) {
     Polyline l;
-    l.points = vortex_paths_[k];
+    for (size_t i = born[k]; i < last; ++i) {
+      const sim::VortexState& s = h[i].state;
+      if (static_cast<int>(k) < s.size()) l.points.push_back({float(s.x()[k]), float(s.y()[k])});
+    }
+    if (l.points.size() < 2) continue;
     if (body_frame_) {
-      const size_t offset = body_path_.size() - l.points.size();
+      const size_t offset = body.size() - l.points.size();
       for (size_t i = 0; i < l.points.size(); ++i) {
-        l.points[i].x -= body_path_[offset + i].x;
-        l.points[i].y -= body_path_[offset + i].y;
+        l.points[i].x -= body[offset + i].x;
+        l.points[i].y -= body[offset + i].y;
       }
     }
-    l.color = over(vortex_positive_[k] ? palette::kPositive : palette::kNegative, 0.45f,
+    const bool positive = h[born[k]].state.kappa()[k] >= 0;
+    l.color = over(positive ? palette::kPositive : palette::kNegative, 0.45f,
                    toColor(view_.background));
     l.width_px = 1.2f * pt_;
     p.items.emplace_back(std::move(l));
@@ -140,18 +153,20 @@ void VortexView::drawBody(Panel& p, const sim::VortexState& s) const {
   p.items.emplace_back(std::move(mark));
 }
 
-void VortexView::drawPath(Panel& p, const sim::VortexState& s) const {
-  // the body's path, green where it started, red where it is now
-  if (body_path_.size() >= 2 && !body_frame_) {
+void VortexView::drawPath(Panel& p, const VortexHistory& h, size_t last,
+                          const sim::VortexState& s) const {
+  // the body's path over samples [0, last), green where it started, red where it is now
+  const std::vector<Vec2> body_path = bodyPath(h, last);
+  if (body_path.size() >= 2 && !body_frame_) {
     Polyline l;
-    l.points = body_path_;
+    l.points = body_path;
     l.color = palette::kInk;
     l.width_px = 2.0f * pt_;
     p.items.emplace_back(std::move(l));
   }
-  if (body_path_.empty()) return;
+  if (body_path.empty()) return;
   Disc start, now;
-  start.center = toView(body_path_.front().x, body_path_.front().y, s);
+  start.center = toView(body_path.front().x, body_path.front().y, s);
   now.center = toView(s.centre().real(), s.centre().imag(), s);
   start.radius = now.radius = 4.5f * pt_;
   start.radius_px = now.radius_px = true;
@@ -176,16 +191,19 @@ void VortexView::drawTarget(Panel& p, const sim::VortexState& s) const {
   }
 }
 
-void VortexView::drawPanel(Panel& p, double, const sim::VortexState& s) const {
+void VortexView::drawPanel(Panel& p, const VortexHistory& h, double t) const {
+  const sim::VortexState& s = h.at(t)->state;
+  const size_t last = h.countUpTo(t);
   if (layer(scene::Layer::Flow)) drawFlow(p, s);
-  if (layer(scene::Layer::Trails)) drawTrails(p);
+  if (layer(scene::Layer::Trails)) drawTrails(p, h, last);
   if (layer(scene::Layer::Body)) drawBody(p, s);
-  if (layer(scene::Layer::Path)) drawPath(p, s);
+  if (layer(scene::Layer::Path)) drawPath(p, h, last, s);
   if (layer(scene::Layer::Vortices)) drawVortices(p, s);
   if (layer(scene::Layer::Path)) drawTarget(p, s);  // on top: the set-point may lie under the body
 }
 
-Frame VortexView::build(double t, const sim::VortexState& s) const {
+Frame VortexView::build(const VortexHistory& history, double t) const {
+  const sim::VortexState& s = history.at(t)->state;
   Frame f;
   f.width = width_;
   f.height = height_;
@@ -193,7 +211,7 @@ Frame VortexView::build(double t, const sim::VortexState& s) const {
   Panel p;
   p.viewport = {0, 0, float(width_), float(height_)};
   p.world = camera(s, double(width_) / height_);
-  drawPanel(p, t, s);
+  drawPanel(p, history, t);
   f.panels.push_back(std::move(p));
   if (layer(scene::Layer::Colorbar) && layer(scene::Layer::Flow) && speed_range_.first > 0) {
     const float h = 0.45f * height_, w = 14 * pt_;

@@ -2,6 +2,8 @@
 // Drawing the cylinder among point vortices: normalized flow arrows, optional streamlines,
 // vortex trails, vortices coloured by sign (red counter-clockwise, blue clockwise) and sized by
 // |κ|, the body with a heading mark, its path with start (green) and current (red) markers.
+// The picture at t is built from the run's history (the animation owns it): the trails and the
+// path are the samples before t.
 #include <string>
 #include <vector>
 
@@ -9,6 +11,7 @@
 #include "sim/vortex_system.h"
 #include "viz/camera.h"
 #include "viz/frame.h"
+#include "viz/history.h"
 
 namespace ambient::viz {
 
@@ -18,6 +21,13 @@ struct VortexExtents {
   void add(const sim::VortexState& s);
 };
 
+// one instant of a vortex run
+struct VortexSample {
+  double t = 0;  // s
+  sim::VortexState state;
+};
+using VortexHistory = History<VortexSample>;
+
 class VortexView {
  public:
   // the view options, the ejection (its target is drawn), the overlay's title and the
@@ -26,12 +36,11 @@ class VortexView {
              double scale, int width, int height);
 
   void setExtents(const VortexExtents& extents);
-  // appends the body and vortex positions at time t to the trails (in time order)
-  void record(double t, const sim::VortexState& s);
-  // the whole picture at time t: one panel filling the frame, colour bar and overlay
-  Frame build(double t, const sim::VortexState& s) const;
+  // the whole picture at time t (which `history` must hold a sample at): one panel filling the
+  // frame, colour bar and overlay
+  Frame build(const VortexHistory& history, double t) const;
   // one panel of the picture into `viewport` (px) of a larger figure, with a camera rect
-  void drawPanel(Panel& p, double t, const sim::VortexState& s) const;
+  void drawPanel(Panel& p, const VortexHistory& history, double t) const;
   WorldRect camera(const sim::VortexState& s, double aspect) const;
   // line widths and marker sizes in px per point (default: from the frame height)
   void setPointScale(float px_per_pt) { pt_ = px_per_pt; }
@@ -41,10 +50,10 @@ class VortexView {
  private:
   bool layer(scene::Layer l) const;
   void drawFlow(Panel& p, const sim::VortexState& s) const;
-  void drawTrails(Panel& p) const;
+  void drawTrails(Panel& p, const VortexHistory& h, size_t last) const;
   void drawVortices(Panel& p, const sim::VortexState& s) const;
   void drawBody(Panel& p, const sim::VortexState& s) const;
-  void drawPath(Panel& p, const sim::VortexState& s) const;
+  void drawPath(Panel& p, const VortexHistory& h, size_t last, const sim::VortexState& s) const;
   void drawTarget(Panel& p, const sim::VortexState& s) const;
   Vec2 toView(double x, double y, const sim::VortexState& s) const;
 
@@ -55,9 +64,6 @@ class VortexView {
   float pt_;
   bool body_frame_;
   VortexExtents extents_;
-  std::vector<Vec2> body_path_;                 // world
-  std::vector<std::vector<Vec2>> vortex_paths_; // per vortex, world
-  std::vector<bool> vortex_positive_;           // sign of each vortex's κ, for trail colours
   mutable std::pair<double, double> speed_range_{0, 0};
 };
 
