@@ -7,6 +7,7 @@
 #include "app/allocator.h"
 #include "app/commands.h"
 #include "app/errors.h"
+#include "app/scene_keys_cmd.h"
 #include "image/image_error.h"
 #include "output/sink.h"
 #include "render/renderer.h"
@@ -109,11 +110,13 @@ int main(int argc, char** argv) {
   SweepArgs sweep;
   CompareArgs compare;
   BenchArgs bench;
+  SceneKeysArgs scene_keys;
   auto* c_render = addRender(app, render);
   auto* c_simulate = addSimulate(app, simulate);
   auto* c_sweep = addSweep(app, sweep);
   auto* c_compare = addCompare(app, compare);
   auto* c_bench = addBench(app, bench);
+  auto* c_scene_keys = addSceneKeys(app, scene_keys);
 
   try {
     app.parse(argc, argv);
@@ -128,6 +131,7 @@ int main(int argc, char** argv) {
     if (c_sweep->parsed()) return runSweep(sweep);
     if (c_compare->parsed()) return runCompare(compare);
     if (c_bench->parsed()) return runBench(bench);
+    if (c_scene_keys->parsed()) return runSceneKeys(scene_keys);
   } catch (const scene::SceneError& e) {
     return fail(kBadInput, e.what());
   } catch (const UsageError& e) {

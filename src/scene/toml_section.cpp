@@ -1,6 +1,8 @@
 // Validated reads from one TOML table, with positions and "did you mean" for unknown keys.
 #include "scene/toml_section.h"
 
+#include "scene/scene_keys.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -104,17 +106,20 @@ double Section::toNumber(const std::string& key, const toml::node& node, Range r
 }
 
 double Section::number(const std::string& key, double fallback, Range range) {
+  checkKeyUse(dotted_, key, {.type = KeyType::Number, .number = fallback, .range = range});
   const toml::node* n = lookup(key);
   return n ? toNumber(key, *n, range) : fallback;
 }
 
 std::optional<double> Section::optionalNumber(const std::string& key, Range range) {
+  checkKeyUse(dotted_, key, {.type = KeyType::Number, .range = range});
   const toml::node* n = lookup(key);
   if (!n) return std::nullopt;
   return toNumber(key, *n, range);
 }
 
 int Section::integer(const std::string& key, int fallback, int lo, int hi) {
+  checkKeyUse(dotted_, key, {.type = KeyType::Integer, .number = fallback, .lo = lo, .hi = hi});
   const toml::node* n = lookup(key);
   if (!n) return fallback;
   auto i = n->as_integer();
@@ -126,6 +131,7 @@ int Section::integer(const std::string& key, int fallback, int lo, int hi) {
 }
 
 bool Section::boolean(const std::string& key, bool fallback) {
+  checkKeyUse(dotted_, key, {.type = KeyType::Boolean, .text = fallback ? "true" : "false"});
   const toml::node* n = lookup(key);
   if (!n) return fallback;
   auto b = n->as_boolean();
@@ -134,6 +140,7 @@ bool Section::boolean(const std::string& key, bool fallback) {
 }
 
 std::string Section::text(const std::string& key, const std::string& fallback) {
+  checkKeyUse(dotted_, key, {.type = KeyType::Text, .text = fallback});
   const toml::node* n = lookup(key);
   if (!n) return fallback;
   auto s = n->as_string();
@@ -143,6 +150,7 @@ std::string Section::text(const std::string& key, const std::string& fallback) {
 
 std::string Section::choice(const std::string& key, const std::string& fallback,
                             const std::vector<std::string>& choices) {
+  checkKeyUse(dotted_, key, {.type = KeyType::Choice, .text = fallback, .choices = &choices});
   const std::string v = text(key, fallback);
   if (std::find(choices.begin(), choices.end(), v) != choices.end()) return v;
   std::string list;
@@ -153,6 +161,8 @@ std::string Section::choice(const std::string& key, const std::string& fallback,
 }
 
 std::vector<double> Section::numbers(const std::string& key, size_t min_size, size_t max_size) {
+  checkKeyUse(dotted_, key,
+              {.type = KeyType::Numbers, .count = min_size == max_size ? int(min_size) : -1});
   const toml::node* n = lookup(key);
   if (!n) return {};
   auto a = n->as_array();
@@ -170,6 +180,7 @@ std::vector<double> Section::numbers(const std::string& key, size_t min_size, si
 }
 
 std::vector<std::string> Section::texts(const std::string& key) {
+  checkKeyUse(dotted_, key, {.type = KeyType::Texts});
   const toml::node* n = lookup(key);
   if (!n) return {};
   auto a = n->as_array();
@@ -184,6 +195,7 @@ std::vector<std::string> Section::texts(const std::string& key) {
 }
 
 Rgba Section::color(const std::string& key, Rgba fallback) {
+  checkKeyUse(dotted_, key, {.type = KeyType::Color});
   const toml::node* n = lookup(key);
   if (!n) return fallback;
   if (auto s = n->as_string()) {
@@ -205,6 +217,7 @@ Section Section::table(const std::string& key) {
 }
 
 std::vector<Section> Section::tables(const std::string& key) {
+  checkKeyUse(dotted_, key, {.type = KeyType::Tables});
   const toml::node* n = lookup(key);
   std::vector<Section> out;
   if (!n) return out;
@@ -220,7 +233,9 @@ std::vector<Section> Section::tables(const std::string& key) {
 }
 
 void Section::finish() const {
-  // any key nobody asked for is a typo or a key for another system
+  // the reader asked for exactly the keys of the table (scene_keys.h), then: any key nobody
+  // asked for is a typo or a key for another system
+  checkSectionKeys(dotted_, known_);
   if (!table_) return;
   for (auto&& [k, v] : *table_) {
     const std::string key(k.str());

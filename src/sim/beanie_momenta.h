@@ -1,6 +1,6 @@
 #pragma once
 // Nonholonomic momentum dynamics of one beanie on a free platform (thesis eq. 3.16 and the
-// constants below 3.17), as corrected in /work/shared/physics/beanie.md.
+// constants below 3.17), as corrected in docs/model/beanie.md.
 #include "sim/beanie_system.h"
 
 namespace ambient::sim {

@@ -1,6 +1,6 @@
 #pragma once
-// Chaplygin beanies on a translating platform (thesis Ch. 3 and 4; the verified model is
-// /work/shared/physics/beanie.md, which corrects several printed equations).
+// Chaplygin beanies on a translating platform (thesis Ch. 3 and 4; the model and where it
+// corrects the thesis' printed equations: docs/model/beanie.md).
 //
 // Coordinates: q = (x_1, y_1, θ_1, φ_1, …, x_N, y_N, θ_N, φ_N, x_p, y_p) with (x_i, y_i) the
 // centre of mass of beanie i relative to the platform, θ_i its heading, φ_i its rotor angle

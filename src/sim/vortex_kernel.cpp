@@ -30,7 +30,7 @@ int vortexImages(int n, const double* x, const double* y, const double* kappa, d
     ix[k] = s * rx;
     iy[k] = s * ry;
     // −i κ (a + i b) = κ (b − i a), with a + i b = ζ_k − R²/conj(z_k) (inertial ζ_k, image
-    // relative to the centre: the page's form, right also when Σκ ≠ 0)
+    // relative to the centre: docs/model/vortex.md's form, right also when Σκ ≠ 0)
     px += kappa[k] * (y[k] - iy[k]);
     py -= kappa[k] * (x[k] - ix[k]);
   }

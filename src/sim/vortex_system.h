@@ -1,7 +1,7 @@
 #pragma once
-// A rigid circular cylinder in an ideal fluid (ρ = 1) with N point vortices: the verified model of
-// /work/shared/physics/vortex.md (Shashikanth, Marsden, Burdick & Kelly 2002; Milne-Thomson's
-// circle theorem), which corrects the thesis' Chapter 5 formulas.
+// A rigid circular cylinder in an ideal fluid (ρ = 1) with N point vortices: the standard model
+// (Shashikanth, Marsden, Burdick & Kelly 2002; Milne-Thomson's circle theorem), which corrects
+// the thesis' Chapter 5 formulas; see docs/model/vortex.md.
 //
 // State: body centre z_c, heading θ_c and the inertial vortex positions ζ_k (world frame). The
 // linear impulse L = c U + P_v is constant between ejections and kept outside the ODE state; the

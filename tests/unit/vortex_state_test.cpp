@@ -1,5 +1,6 @@
-// Cylinder + vortices at one instant: velocities against the page's formula, no penetration,
-// stream function, the pair speed, the ejection jump and the symmetries of the velocity field.
+// Cylinder + vortices at one instant: velocities against the formula of docs/model/vortex.md,
+// no penetration, stream function, the pair speed, the ejection jump and the symmetries of the
+// velocity field.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -36,7 +37,7 @@ VortexState scattered(int n, C centre, C U, unsigned seed, double R = 1.0) {
   return VortexState::fromParams(body, vs);
 }
 
-// the page's formula term by term with std::complex: conj(ζ̇_k)
+// the formula of docs/model/vortex.md term by term with std::complex: conj(ζ̇_k)
 C referenceVelocity(const VortexState& s, int k) {
   const double R = s.radius();
   const C zc = s.centre(), U = s.bodyVelocity();

@@ -1,0 +1,211 @@
+// The key table against the readers (checkKeyUse, checkSectionKeys) and as documentation.
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+#include <stdexcept>
+
+#include "scene/scene_keys.h"
+
+namespace ambient::scene {
+namespace {
+
+// "beanie.2" -> "beanie", "panel.1" -> "panel": the table has no [[array]] numbers
+std::string tablePath(const std::string& section) {
+  const size_t dot = section.rfind('.');
+  if (dot == std::string::npos) return section;
+  const std::string tail = section.substr(dot + 1);
+  if (!tail.empty() && tail.find_first_not_of("0123456789") == std::string::npos)
+    return section.substr(0, dot);
+  return section;
+}
+
+const KeyInfo* findKey(const std::string& section, const std::string& key) {
+  for (const KeyInfo& k : sceneKeys())
+    if (k.section == section && k.key == key) return &k;
+  return nullptr;
+}
+
+bool tableHasSection(const std::string& section) {
+  return std::any_of(sceneKeys().begin(), sceneKeys().end(),
+                     [&](const KeyInfo& k) { return k.section == section; });
+}
+
+[[noreturn]] void disagree(const std::string& section, const std::string& key,
+                           const std::string& what) {
+  throw std::logic_error("scene key table (src/scene/scene_keys.cpp) and the reader of '" +
+                         section + "." + key + "' disagree: " + what);
+}
+
+std::string rangeText(Range r) {
+  switch (r) {
+    case Range::Positive: return "> 0";
+    case Range::NonNegative: return "≥ 0";
+    case Range::Unit: return "0 … 1";
+    case Range::Any: break;
+  }
+  return "";
+}
+
+// the table's limits are `want`, or `want` followed by ", further conditions"
+bool limitsStartWith(std::string_view limits, const std::string& want) {
+  if (want.empty()) return limits.empty();
+  return limits == want || limits.substr(0, want.size() + 2) == want + ", " ||
+         limits.substr(0, want.size() + 1) == want + ":";
+}
+
+std::optional<double> parseNumber(std::string_view text) {
+  const std::string s(text);
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (s.empty() || end != s.c_str() + s.size()) return std::nullopt;
+  return v;
+}
+
+bool typeMatches(KeyType table, KeyType used) {
+  // choice() reads through text(), and colour arrays through numbers()
+  return table == used || (table == KeyType::Choice && used == KeyType::Text) ||
+         (table == KeyType::Color && used == KeyType::Numbers);
+}
+
+void checkDefault(const KeyInfo& k, const std::string& section, const KeyUse& use) {
+  if (k.flags & kFreeDefault) return;
+  if (use.type == KeyType::Number || use.type == KeyType::Integer) {
+    const std::optional<double> v = parseNumber(k.fallback);
+    if (!v || !use.number || std::abs(*v - *use.number) > 1e-12 * std::abs(*use.number))
+      disagree(section, std::string(k.key), "default '" + std::string(k.fallback) + "'");
+  } else if (use.type == KeyType::Boolean || use.type == KeyType::Choice ||
+             (use.type == KeyType::Text && k.type == KeyType::Text)) {
+    if (k.fallback != use.text)
+      disagree(section, std::string(k.key),
+               "default '" + std::string(k.fallback) + "' against '" + use.text + "'");
+  }
+}
+
+void checkLimits(const KeyInfo& k, const std::string& section, const KeyUse& use) {
+  if (k.flags & kFreeLimits) return;
+  std::string want;
+  bool exact = false;
+  if (use.type == KeyType::Number) {
+    want = rangeText(use.range);
+  } else if (use.type == KeyType::Integer) {
+    want = std::to_string(use.lo) + " … " + std::to_string(use.hi);
+  } else if (use.type == KeyType::Choice && use.choices) {
+    for (const std::string& c : *use.choices)
+      if (!c.empty()) want += (want.empty() ? "" : ", ") + c;
+    exact = true;
+  } else if (use.type == KeyType::Numbers && use.count > 0 && k.type == KeyType::Numbers) {
+    want = std::to_string(use.count) + " numbers";
+  } else {
+    return;
+  }
+  if (exact ? k.limits != want : !limitsStartWith(k.limits, want))
+    disagree(section, std::string(k.key),
+             "limits '" + std::string(k.limits) + "' against '" + want + "'");
+}
+
+}  // namespace
+
+void checkKeyUse(const std::string& section, const std::string& key, const KeyUse& use) {
+  if (section.empty()) return;  // the top level holds sections
+  const std::string path = tablePath(section);
+  const KeyInfo* k = findKey(path, key);
+  if (!k) disagree(path, key, "the key is not in the table");
+  if (!typeMatches(k->type, use.type)) disagree(path, key, "type");
+  checkDefault(*k, path, use);
+  checkLimits(*k, path, use);
+}
+
+void checkSectionKeys(const std::string& section, const std::vector<std::string>& asked) {
+  if (section.empty()) return;
+  const std::string path = tablePath(section);
+  if (!tableHasSection(path)) disagree(path, "*", "the section is not in the table");
+  for (const std::string& key : asked)
+    if (!findKey(path, key)) disagree(path, key, "the key is not in the table");
+  for (const KeyInfo& k : sceneKeys())
+    if (k.section == path && std::find(asked.begin(), asked.end(), k.key) == asked.end())
+      disagree(path, std::string(k.key), "the reader never asks for it");
+}
+
+namespace {
+
+const char* typeText(KeyType t) {
+  switch (t) {
+    case KeyType::Number: return "number";
+    case KeyType::Integer: return "integer";
+    case KeyType::Boolean: return "boolean";
+    case KeyType::Text: return "string";
+    case KeyType::Choice: return "string (one of)";
+    case KeyType::Numbers: return "array of numbers";
+    case KeyType::Texts: return "array of strings";
+    case KeyType::Color: return "colour";
+    case KeyType::Tables: return "array of tables";
+  }
+  return "";
+}
+
+// a default as a scene file writes it
+std::string defaultText(const KeyInfo& k) {
+  const bool quoted = (k.type == KeyType::Text || k.type == KeyType::Choice ||
+                       k.type == KeyType::Color) &&
+                      !(k.flags & kFreeDefault) && k.fallback != "palette";
+  if (quoted) return "`\"" + std::string(k.fallback) + "\"`";
+  if (k.fallback.empty()) return "";
+  if (k.flags & kFreeDefault || k.type == KeyType::Texts || k.fallback == "automatic" ||
+      k.fallback == "palette")
+    return std::string(k.fallback);
+  return "`" + std::string(k.fallback) + "`";
+}
+
+std::string cell(std::string_view text) {
+  std::string out;
+  for (char c : text) out += c == '|' ? std::string("\\|") : std::string(1, c);
+  return out;
+}
+
+}  // namespace
+
+std::string sceneKeysMarkdown() {
+  std::ostringstream md;
+  md << "# Scene keys\n\n"
+        "<!-- Generated by `build/ambient scene-keys --markdown > docs/scenes.md` from the\n"
+        "     validator's table (src/scene/scene_keys.cpp); do not edit by hand. -->\n\n"
+        "Every key a scene file may hold, as the validator checks it. A key not listed here\n"
+        "is an error (with a suggestion for near misses); so is a value of the wrong type or\n"
+        "outside its limits. Numbers must be finite. Units: kg, m, s, rad; vortex scenes use a\n"
+        "fluid of density 1 in two dimensions, so masses are per metre of cylinder. Any key\n"
+        "can be set from the command line with `--set section.key=value` (`[[arrays]]` are\n"
+        "numbered from 1: `--set beanie.2.phi=0.5`). How to write a scene: "
+        "[scene-guide.md](scene-guide.md).\n";
+  for (const SectionInfo& s : sceneSections()) {
+    md << "\n## `" << s.heading << "`\n\n" << s.meaning
+       << (s.systems == "all" ? std::string(" All scenes.")
+                              : " " + std::string(s.systems == "beanie" ? "Beanie" : "Vortex") +
+                                    " scenes.")
+       << "\n\n| key | type | default | unit | limits | meaning |\n"
+          "| --- | --- | --- | --- | --- | --- |\n";
+    for (const KeyInfo& k : sceneKeys()) {
+      if (k.section != s.section) continue;
+      md << "| `" << k.key << "` | " << typeText(k.type) << " | " << cell(defaultText(k))
+         << " | " << cell(k.unit) << " | " << cell(k.limits) << " | " << cell(k.meaning)
+         << " |\n";
+    }
+  }
+  return md.str();
+}
+
+std::string sceneKeysText() {
+  std::ostringstream out;
+  for (const SectionInfo& s : sceneSections())
+    for (const KeyInfo& k : sceneKeys()) {
+      if (k.section != s.section) continue;
+      out << s.heading << " " << k.key << "  " << typeText(k.type);
+      if (!k.fallback.empty()) out << "  default " << k.fallback;
+      if (!k.unit.empty()) out << "  " << k.unit;
+      if (!k.limits.empty()) out << "  " << k.limits;
+      out << "\n";
+    }
+  return out.str();
+}
+
+}  // namespace ambient::scene
