@@ -64,15 +64,17 @@ const std::vector<KeyInfo>& sceneKeys() {
        "video per sweep value of `render --sweep`"},
       // [view]
       {"view", "frame", T::Choice, "world", "", "world, platform, body",
-       "frame of trajectories and camera"},
+       "frame of the picture and its trails (platform: beanie scenes; body: vortex scenes, "
+       "the frame moving with the cylinder)"},
       {"view", "camera", T::Choice, "fit", "", "fit, follow, fixed",
        "fit: the whole run, fixed; follow: moves with the agents; fixed: center and span"},
       {"view", "center", T::Numbers, "[0, 0]", "m", "2 numbers", "centre of a fixed camera"},
       {"view", "span", T::Number, "0", "m", "≥ 0", "height of the view; 0 = automatic"},
-      {"view", "layers", T::Texts, "all", "",
+      {"view", "layers", T::Texts, "the system's", "",
        "beanie: platform, trail, ghosts, beanie, overlay; vortex: flow, streamlines, trails, "
        "vortices, body, path, colorbar, overlay",
-       "what is drawn (empty or absent: all)"},
+       "what is drawn; empty or absent: every layer, with ghosts, streamlines and colorbar "
+       "only when ghosts, streamlines or arrow_speed_color turn them on"},
       {"view", "trail", T::Number, "0", "s", "≥ 0", "trail behind each agent; 0 = whole run"},
       {"view", "ghosts", T::Integer, "0", "", "0 … 1000", "faint past poses"},
       {"view", "ghost_interval", T::Number, "1", "s", "> 0", "time between ghosts"},

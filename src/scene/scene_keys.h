@@ -44,8 +44,8 @@ const std::vector<SectionInfo>& sceneSections();
 // How a reader used a key, for the check against the table.
 struct KeyUse {
   KeyType type;
-  std::optional<double> number;   // Number / Integer fallback (none: optional number)
-  std::string text;               // Text / Choice fallback, Boolean "true" / "false"
+  std::optional<double> number = {};  // Number / Integer fallback (none: optional number)
+  std::string text = {};          // Text / Choice fallback, Boolean "true" / "false"
   Range range = Range::Any;       // Number
   int lo = 0, hi = 0;             // Integer
   const std::vector<std::string>* choices = nullptr;  // Choice
