@@ -12,7 +12,7 @@ else
 fi
 
 run help 0 "$AMBIENT" --help
-for sub in render simulate sweep compare bench; do
+for sub in render simulate sweep compare bench scene-keys; do
   contains help help.out "$sub"
 done
 
@@ -28,6 +28,7 @@ check_help simulate --csv --every --set
 check_help sweep --csv --jobs --set
 check_help compare --diff --max-abs --max-fraction
 check_help bench --frames --width --scene
+check_help scene-keys --markdown
 
 # what is not a command
 run no-subcommand 2 "$AMBIENT"
