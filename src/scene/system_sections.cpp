@@ -69,6 +69,14 @@ std::vector<std::string> systemNames() {
   return names;
 }
 
+std::vector<KeyInfo> registeredSystemKeys() {
+  Registry& r = registry();
+  std::lock_guard lock(r.mutex);
+  std::vector<KeyInfo> keys;
+  for (const SystemSections& e : r.entries) keys.insert(keys.end(), e.keys.begin(), e.keys.end());
+  return keys;
+}
+
 const SystemSections& system(const SceneSpec& spec) {
   const SystemSections* s = findSystemSections(spec.system);
   if (!s) throw SceneError(spec.path + ": no system named '" + spec.system + "' is registered");

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "scene/scene_keys.h"
 #include "scene/scene_spec.h"
 
 namespace ambient::scene {
@@ -20,6 +21,9 @@ struct SystemSections {
   bool sweep_metrics = false;             // [sweep] metrics are defined for it
   // reads the system's own sections from the top table into spec.model (throws SceneError)
   std::function<void(Section& top, SceneSpec& spec)> read;
+  // the keys of its own sections, checked against `read` as the key table's are
+  // (scene_keys.h); the built-in systems' are in the key table itself
+  std::vector<KeyInfo> keys;
 };
 
 // Adds (or replaces) the entry of `s.name`.
@@ -28,5 +32,7 @@ void registerSystemSections(SystemSections s);
 const SystemSections* findSystemSections(const std::string& name);
 // every registered name, in registration order (beanie, vortex, then others)
 std::vector<std::string> systemNames();
+// the keys of every registered system's own sections (none for the built-in ones)
+std::vector<KeyInfo> registeredSystemKeys();
 
 }  // namespace ambient::scene

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <memory>
 
+#include "scene/scene_keys.h"
 #include "scene/toml_section.h"
 #include "study/system.h"
 #include "viz/frame.h"
@@ -96,6 +97,9 @@ inline void registerSpringSystem() {
   study::SystemEntry e;
   e.sections.name = "spring";
   e.sections.layers = {"mass"};
+  e.sections.keys = {{"spring", "k", scene::KeyType::Number, "1", "N/m", "> 0", "stiffness"},
+                     {"spring", "m", scene::KeyType::Number, "1", "kg", "> 0", "mass"},
+                     {"spring", "x0", scene::KeyType::Number, "1", "m", "> 0", "release point, at rest"}};
   e.sections.read = [](scene::Section& top, scene::SceneSpec& spec) {
     scene::Section s = top.table("spring");
     SpringSpec p;
