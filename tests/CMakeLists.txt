@@ -18,7 +18,7 @@ function(ambient_test_folder folder label)
 endfunction()
 
 ambient_test_folder(unit unit ambient_viz ambient_scene ambient_sim ambient_image)
-ambient_test_folder(render render ambient_render ambient_viz ambient_image)
+ambient_test_folder(render render ambient_render ambient_viz ambient_image ambient_imgui_gl3)
 ambient_test_folder(video video ambient_output ambient_image PkgConfig::LIBAV)
 
 include(golden/golden.cmake)

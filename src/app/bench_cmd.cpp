@@ -23,7 +23,7 @@
 #include "output/x264_bench.h"
 #include "output/yuv_convert.h"
 #include "render/render_bench.h"
-#include "render/renderer.h"
+#include "render/offscreen_renderer.h"
 #include "scene/load_scene.h"
 #include "sim/beanie_bench.h"
 #include "sim/beanie_system.h"
@@ -68,8 +68,8 @@ void benchStages(const BenchArgs& a, const scene::SceneSpec& spec, output::X264B
   for (int i = 0; i < n; ++i) frames.push_back(anim->frameAt(tl.frameTime(i)));
   const double build_ms = msSince(t0) / n - sim_ms;
   // draw and read back
-  setenv("LP_NUM_THREADS", "0", 0);  // as a video render: rasterize on this thread
-  render::Renderer renderer({spec.render.width, spec.render.height, spec.render.msaa});
+  // as a video render: rasterize on this thread
+  render::OffscreenRenderer renderer({spec.render.width, spec.render.height, spec.render.msaa, true, 0});
   image::Image img;
   double draw = 0, read = 0;
   std::vector<image::Image> images;
@@ -274,8 +274,7 @@ void benchVortex() {
   }
   const sim::VortexState s(spec.vortex.body, {0, 0}, 0, {0.1, 0}, x, y, k);
   viz::VortexView view(spec, 1920, 1080);
-  setenv("LP_NUM_THREADS", "0", 0);  // as a video render: rasterize on this thread
-  render::Renderer renderer({1920, 1080, 0});
+  render::OffscreenRenderer renderer({1920, 1080, 0, true, 0});  // as a video render: rasterize on this thread
   image::Image img;
   double build = 0, draw = 0;
   const int reps = 30;

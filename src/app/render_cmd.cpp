@@ -22,7 +22,7 @@
 #include "output/bounded_queue.h"
 #include "output/mp4_sink.h"
 #include "output/png_sink.h"
-#include "render/renderer.h"
+#include "render/offscreen_renderer.h"
 #include "scene/load_scene.h"
 
 namespace ambient::app {
@@ -82,7 +82,7 @@ std::pair<int, int> frameRange(const std::string& text, int frames) {
 
 // one picture into a PNG file (its directory created if needed)
 void writeStill(const viz::Frame& frame, int msaa, const std::string& path) {
-  render::Renderer renderer({frame.width, frame.height, msaa});
+  render::OffscreenRenderer renderer({frame.width, frame.height, msaa});
   const image::Image image = renderer.draw(frame);
   makeParentDirectories(path);
   auto sink = output::makePngSink(path);
@@ -127,8 +127,8 @@ int renderFrames(const scene::SceneSpec& spec, const RenderArgs& args, OutputKin
 
   // while x264 keeps both cores busy, llvmpipe rasterizing on this thread (no rasterizer
   // threads to hand work to) costs the least CPU; a user's LP_NUM_THREADS still wins
-  if (kind == OutputKind::Video && spec.render.msaa == 0) setenv("LP_NUM_THREADS", "0", 0);
-  render::Renderer renderer({w, h, spec.render.msaa});
+  const int threads = kind == OutputKind::Video && spec.render.msaa == 0 ? 0 : -1;
+  render::OffscreenRenderer renderer({w, h, spec.render.msaa, true, threads});
 
   std::unique_ptr<output::FrameSink> sink;
   output::Mp4Sink* video = nullptr;  // the sink when it takes frames in bands

@@ -55,6 +55,10 @@ class FrameBatch {
   // previous batch (nextStencilRef).
   void build(const viz::Frame& frame);
 
+  // The stencil buffer may hold any values (a new, resized or foreign buffer, another
+  // viewport): the next build clears it before its first mark, as the first build does.
+  void forgetStencil() { stencil_ref_ = 255; }
+
   std::vector<float> capsules, discs, arrows, fills;
   std::vector<RasterItem> rasters;
   std::vector<Command> commands;

@@ -138,16 +138,18 @@ void setDefaultState() {
   glStencilMask(0xff);
 }
 
-void clear(float r, float g, float b, float a) {
-  glDisable(GL_SCISSOR_TEST);
+void viewport(int x, int y, int w, int h) { glViewport(x, y, w, h); }
+
+void clear(float r, float g, float b, float a, int x, int y, int w, int h) {
+  scissor(x, y, w, h);
   glClearColor(r, g, b, a);
   glClear(GL_COLOR_BUFFER_BIT);
 }
 
-void clearStencil() {
+void clearStencil(int x, int y, int w, int h) {
   // depth goes too: a whole depth-stencil clear is a memset in llvmpipe, a stencil-only
   // clear of a packed Z24S8 buffer a slower read-modify-write (depth is never used)
-  glDisable(GL_SCISSOR_TEST);
+  scissor(x, y, w, h);
   glClearStencil(0);
   glClearDepth(1.0);
   glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);

@@ -90,11 +90,15 @@ enum class Stencil {
 
 // pipeline state shared by every draw: premultiplied-alpha "over" blending, no depth
 void setDefaultState();
-// the colour buffer only: stencil marks are managed by FrameBatch::nextStencilRef
-void clear(float r, float g, float b, float a);
-void clearStencil();  // depth and stencil, whole buffer
+// where clip space lands, GL pixels (bottom-left origin)
+void viewport(int x, int y, int w, int h);
 // scissor in GL pixels (bottom-left origin); w < 0 disables it
 void scissor(int x, int y, int w, int h);
+// the colour buffer only, inside the scissor box x, y, w, h (w < 0: the whole buffer):
+// stencil marks are managed by FrameBatch::nextStencilRef
+void clear(float r, float g, float b, float a, int x, int y, int w, int h);
+// depth and stencil, inside the scissor box x, y, w, h (w < 0: the whole buffer)
+void clearStencil(int x, int y, int w, int h);
 void stencil(Stencil mode, int ref);
 // a 4-vertex triangle strip per instance
 void drawQuads(int instances);

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <string>
 
-#include "render/renderer.h"
+#include "render/offscreen_renderer.h"
 
 namespace ambient::render {
 namespace {
@@ -85,7 +85,7 @@ viz::Frame benchmarkFrame(int width, int height) {
 }
 
 double benchmarkScene(int width, int height, int frames, int msaa) {
-  Renderer r(RenderOptions{width, height, msaa});
+  OffscreenRenderer r(RenderOptions{width, height, msaa});
   const viz::Frame f = benchmarkFrame(width, height);
   image::Image img(width, height);
   r.draw(f, img);

@@ -1,24 +1,19 @@
-// Renderer: executes a FrameBatch with the GL wrapper, then text, then reads back.
+// Renderer: executes a FrameBatch with the GL wrapper into a target's viewport, then text.
 #include "render/renderer.h"
 
-#include <chrono>
+#include <GL/osmesa.h>
+
+#include <algorithm>
 #include <string>
 
 #include "render/axis_lines.h"
 #include "render/frame_batch.h"
-#include "render/gl_context.h"
 #include "render/gl_wrap.h"
 #include "render/shader_sources.h"
 #include "render/text_layer.h"
 
 namespace ambient::render {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 
 std::unique_ptr<gl::Program> loadProgram(const std::string& name) {
   const auto& table = shaderSources();
@@ -43,11 +38,31 @@ struct Kind {
   }
 };
 
+std::string sizeText(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
+
+// the GL context current on this thread (every gl* call in this process goes to OSMesa)
+void* currentContext() { return OSMesaGetCurrentContext(); }
+
+// a command's scissor box (frame GL px; w < 0 = off) in target px, held to the viewport;
+// stays off when the viewport is the whole target (nothing outside it to protect)
+void scissorIn(const int box[4], const Viewport& vp, bool whole, int out[4]) {
+  if (box[2] < 0) {
+    const int all[4] = {vp.x, vp.y, whole ? -1 : vp.width, vp.height};
+    std::copy(all, all + 4, out);
+    return;
+  }
+  const int x0 = std::max(vp.x, vp.x + box[0]), y0 = std::max(vp.y, vp.y + box[1]);
+  const int x1 = std::min(vp.x + vp.width, vp.x + box[0] + box[2]);
+  const int y1 = std::min(vp.y + vp.height, vp.y + box[1] + box[3]);
+  const int clipped[4] = {x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0)};
+  std::copy(clipped, clipped + 4, out);
+}
+
 }  // namespace
 
 struct Renderer::Impl {
-  RenderOptions options;
-  GlContext context;
+  RendererOptions options;
+  void* context;                                 // the GL context everything here lives in
   Kind capsule{"capsule", {{4, 4, 4, 4}}, true};
   Kind disc{"disc", {{4, 4, 4}}, true};
   Kind arrow{"arrow", {{4, 4, 4}}, true};
@@ -59,21 +74,57 @@ struct Renderer::Impl {
   TextLayer text;
   FrameBatch batch;
   AxisLineRaster background;  // the clear colour and the CPU strokes, as runs of rows
-  double draw_ms = 0, readback_ms = 0;
 
-  explicit Impl(const RenderOptions& o)
-      : options(o), context(o.width, o.height, o.msaa), text(o.width, o.height) {
+  // this draw: the target, where in it, the frame's size
+  RenderTarget* target = nullptr;
+  Viewport viewport;
+  bool whole = true;          // the viewport covers the whole target
+  int width = 0, height = 0;  // px
+  // what the stencil marks were last left in: marks carry over only into the same place
+  uint64_t stencil_epoch = 0;
+  Viewport stencil_viewport;
+
+  Impl(const RendererOptions& o, void* ctx) : options(o), context(ctx) {
     raster_rect_loc = raster.program->uniform("u_rect");
     raster_texture_loc = raster.program->uniform("u_texture");
-    batch.cpu_axis_lines = o.cpu_axis_lines && context.samples() == 0;
   }
 
+  void begin(const viz::Frame& frame, RenderTarget& t, const Viewport& vp);
   void drawBackground();
-
   void upload();
   void run(const Command& c);
   void use(Kind& kind, size_t first);
+  void setSize(const gl::Program& program, int loc) const {
+    program.set(loc, static_cast<float>(width), static_cast<float>(height));
+  }
 };
+
+void Renderer::Impl::begin(const viz::Frame& frame, RenderTarget& t, const Viewport& vp) {
+  if (frame.width != vp.width || frame.height != vp.height)
+    throw RenderError("render: frame is " + sizeText(frame.width, frame.height) +
+                      " but the viewport is " + sizeText(vp.width, vp.height));
+  if (vp.x < 0 || vp.y < 0 || vp.width <= 0 || vp.height <= 0 || vp.x + vp.width > t.width() ||
+      vp.y + vp.height > t.height())
+    throw RenderError("render: viewport " + sizeText(vp.width, vp.height) + " at " +
+                      std::to_string(vp.x) + "," + std::to_string(vp.y) + " is not inside the " +
+                      sizeText(t.width(), t.height()) + " target");
+  t.bind();
+  if (currentContext() != context)
+    throw RenderError("render: the target's GL context is not the renderer's");
+  target = &t;
+  viewport = vp;
+  whole = vp == Viewport{0, 0, t.width(), t.height()};
+  width = frame.width;
+  height = frame.height;
+  gl::setDefaultState();
+  gl::viewport(vp.x, vp.y, vp.width, vp.height);
+
+  // stencil marks from an earlier frame count only in the same buffer at the same place
+  if (t.stencilEpoch() != stencil_epoch || vp != stencil_viewport) batch.forgetStencil();
+  stencil_epoch = t.stencilEpoch();
+  stencil_viewport = vp;
+  batch.cpu_axis_lines = options.cpu_axis_lines && t.uploadsRows();
+}
 
 void Renderer::Impl::upload() {
   // one buffer per kind, whole frame at once
@@ -90,30 +141,35 @@ void Renderer::Impl::upload() {
 
 void Renderer::Impl::drawBackground() {
   // the clear colour and the CPU strokes over it, uploaded run of rows by run of rows before
-  // any GL geometry; a GL clear where the colour buffer is multisampled (it has no CPU strokes)
+  // any GL geometry; a GL clear where the target cannot take rows (multisampled, or a
+  // caller's framebuffer without a colour texture: it has no CPU strokes)
   const viz::Color& bg = batch.clear_color;
-  if (context.samples() > 0) {
-    gl::clear(bg.r * bg.a, bg.g * bg.a, bg.b * bg.a, bg.a);
+  if (!target->uploadsRows()) {
+    gl::clear(bg.r * bg.a, bg.g * bg.a, bg.b * bg.a, bg.a, viewport.x, viewport.y,
+              whole ? -1 : viewport.width, viewport.height);
     return;
   }
-  background.draw(batch.axis_lines, bg, options.width, options.height);
-  for (const RowRun& run : background.runs()) context.uploadRows(run.y, run.rows, run.pixels, run.repeated);
+  background.draw(batch.axis_lines, bg, width, height);
+  for (const RowRun& run : background.runs())
+    target->uploadRows(viewport.x, viewport.y + run.y, width, run.rows, run.pixels, run.repeated);
 }
 
 void Renderer::Impl::use(Kind& kind, size_t first) {
   kind.program->use();
-  kind.program->set(kind.size_loc, static_cast<float>(options.width),
-                    static_cast<float>(options.height));
+  setSize(*kind.program, kind.size_loc);
   kind.vao.attach(kind.buffer, kind.layout, first, kind.instanced);
 }
 
 void Renderer::Impl::run(const Command& c) {
-  // flat dispatch on the pass; instanced sub-ranges offset the attribute pointers
+  // flat dispatch on the pass; instanced sub-ranges offset the attribute pointers. Scissor
+  // boxes are in frame pixels: moved to the viewport and held inside it
+  int box[4];
+  scissorIn(c.scissor, viewport, whole, box);
   if (c.pass == Pass::kClearStencil) {
-    gl::clearStencil();
+    gl::clearStencil(box[0], box[1], whole ? -1 : viewport.width, viewport.height);
     return;
   }
-  gl::scissor(c.scissor[0], c.scissor[1], c.scissor[2], c.scissor[3]);
+  gl::scissor(box[0], box[1], box[2], box[3]);
   gl::stencil(c.stencil, c.ref);
   switch (c.pass) {
     case Pass::kFill:
@@ -135,8 +191,7 @@ void Renderer::Impl::run(const Command& c) {
     case Pass::kRaster: {
       const RasterItem& r = batch.rasters[c.raster];
       raster.program->use();
-      raster.program->set(raster.size_loc, static_cast<float>(options.width),
-                          static_cast<float>(options.height));
+      setSize(*raster.program, raster.size_loc);
       raster.program->set(raster_rect_loc, r.rect[0], r.rect[1], r.rect[2], r.rect[3]);
       raster.program->setInt(raster_texture_loc, 0);
       textures[c.raster]->bind(0);
@@ -149,57 +204,34 @@ void Renderer::Impl::run(const Command& c) {
   }
 }
 
-Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>(options)) {}
+namespace {
+// the current context, or a RenderError when there is none to compile the shaders in
+void* requireContext() {
+  void* ctx = currentContext();
+  if (!ctx) throw RenderError("render: no GL context is current (create the target first)");
+  return ctx;
+}
+}  // namespace
+
+Renderer::Renderer(const RendererOptions& options)
+    : impl_(std::make_unique<Impl>(options, requireContext())) {}
 Renderer::~Renderer() = default;
 
-void Renderer::submit(const viz::Frame& frame) {
-  Impl& m = *impl_;
-  if (frame.width != m.options.width || frame.height != m.options.height)
-    throw RenderError("render: frame is " + std::to_string(frame.width) + "x" +
-                      std::to_string(frame.height) + " but the renderer is " +
-                      std::to_string(m.options.width) + "x" + std::to_string(m.options.height));
+void Renderer::draw(const viz::Frame& frame, RenderTarget& target) {
+  draw(frame, target, Viewport{0, 0, target.width(), target.height()});
+}
 
+void Renderer::draw(const viz::Frame& frame, RenderTarget& target, const Viewport& viewport) {
   // geometry in item order, then text and overlay on top
-  const auto t0 = Clock::now();
-  m.context.makeCurrent();
-  gl::setDefaultState();
+  Impl& m = *impl_;
+  m.begin(frame, target, viewport);
   m.batch.build(frame);
   m.drawBackground();
   m.upload();
   for (const Command& c : m.batch.commands) m.run(c);
   gl::stencil(gl::Stencil::kOff, 0);
-  if (!m.batch.texts.empty() || frame.overlay.visible) m.text.draw(m.batch.texts, frame.overlay);
-  m.draw_ms = msSince(t0);
+  if (!m.batch.texts.empty() || frame.overlay.visible)
+    m.text.draw(m.batch.texts, frame.overlay, {viewport, target.width(), target.height()});
 }
-
-void Renderer::draw(const viz::Frame& frame, image::Image& out) {
-  submit(frame);
-  if (out.width != frame.width || out.height != frame.height) out = image::Image(frame.width, frame.height);
-  // read back (this waits for the rasterizer to finish)
-  const auto t1 = Clock::now();
-  impl_->context.readPixels(out.rgba.data());
-  impl_->readback_ms = msSince(t1);
-}
-
-void Renderer::drawInBands(const viz::Frame& frame, int band_rows, const BandConsumer& consume) {
-  if (band_rows < 1) throw RenderError("render: bands of " + std::to_string(band_rows) + " rows");
-  if (impl_->context.samples() > 0)
-    throw RenderError("render: banded read back needs a single-sampled renderer");
-  submit(frame);
-  // read back band by band (the first band waits for the rasterizer); the consumer's time
-  // counts as read back too
-  const auto t1 = Clock::now();
-  impl_->context.readPixelBands(band_rows, consume);
-  impl_->readback_ms = msSince(t1);
-}
-
-image::Image Renderer::draw(const viz::Frame& frame) {
-  image::Image out(frame.width, frame.height);
-  draw(frame, out);
-  return out;
-}
-
-double Renderer::lastDrawMs() const { return impl_->draw_ms; }
-double Renderer::lastReadbackMs() const { return impl_->readback_ms; }
 
 }  // namespace ambient::render

@@ -1,12 +1,13 @@
 #pragma once
-// Renderer: draws a viz::Frame into an RGBA image with OpenGL 3.3 core through OSMesa.
-// Owns the GL context; create, use and destroy it on one thread.
-#include <cstdint>
-#include <functional>
+// Renderer: draws a viz::Frame with OpenGL 3.3 core into a target it is given (render_target.h),
+// at a viewport given on each draw. It owns shaders, buffers and the text layer's ImGui
+// context, not the GL context: create it with the context current that its targets draw in
+// (an OffscreenTarget makes its own current), use it and destroy it there, on one thread.
+// OffscreenRenderer (offscreen_renderer.h) pairs one with an OffscreenTarget for batch work.
 #include <memory>
 #include <stdexcept>
 
-#include "image/image.h"
+#include "render/render_target.h"
 #include "viz/frame.h"
 
 namespace ambient::render {
@@ -16,41 +17,33 @@ class RenderError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-struct RenderOptions {
-  int width = 1280;   // px
-  int height = 720;   // px
-  int msaa = 0;       // samples; 0 = analytic anti-aliasing only
-  // opaque axis-aligned strokes first on a covering panel drawn on the CPU (AxisLineRaster;
-  // single-sampled only). Off draws them as capsules, the reference its tests compare with.
+struct RendererOptions {
+  // opaque axis-aligned strokes first on a covering panel drawn on the CPU (AxisLineRaster)
+  // where the target takes row uploads. Off draws them as capsules, the reference its tests
+  // compare with.
   bool cpu_axis_lines = true;
 };
 
 class Renderer {
  public:
-  // Creates the offscreen context and compiles the shaders. Throws RenderError.
-  explicit Renderer(const RenderOptions& options);
+  // Compiles the shaders and sets up the text layer in the current GL context. Throws
+  // RenderError (also when no context is current).
+  explicit Renderer(const RendererOptions& options = {});
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // Draws `frame` (its width/height must equal the options') and reads it back, top row first.
-  void draw(const viz::Frame& frame, image::Image& out);
-  image::Image draw(const viz::Frame& frame);
-
-  // Draws `frame` and hands the picture over in bands of `band_rows` rows, top band first:
-  // consume(rgba, y0, rows) gets rows [y0, y0 + rows) of the image, top-down, valid only during
-  // the call. A consumer that converts each band while it is in cache (the MP4 sink) saves
-  // writing and re-reading a whole frame (8 MB at 1080p). Single-sampled renderers only.
-  using BandConsumer = std::function<void(const uint8_t* rgba, int y0, int rows)>;
-  void drawInBands(const viz::Frame& frame, int band_rows, const BandConsumer& consume);
-
-  // Milliseconds spent in the last draw: submitting + rasterizing, and reading back.
-  double lastDrawMs() const;
-  double lastReadbackMs() const;
+  // Draws `frame` into `viewport` of `target` (binding the target first): the frame's pixel
+  // (0, 0), its top-left, lands on the viewport's top-left pixel, and nothing outside the
+  // viewport changes. The viewport's size must equal the frame's and lie inside the target;
+  // the target's context must be the one the renderer was created in. Leaves the target
+  // bound and GL state (blend, scissor, stencil, viewport, programs) changed; the caller's
+  // ImGui context is current again afterwards. Throws RenderError.
+  void draw(const viz::Frame& frame, RenderTarget& target, const Viewport& viewport);
+  // the same over the whole target (its size must equal the frame's)
+  void draw(const viz::Frame& frame, RenderTarget& target);
 
  private:
-  void submit(const viz::Frame& frame);  // everything up to the read back
-
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -27,11 +27,46 @@ ImU32 toImColor(const viz::Color& c) {
   return IM_COL32(byte(c.r), byte(c.g), byte(c.b), byte(c.a));
 }
 
+// makes an ImGui context current for its lifetime, then the one current before again
+class CurrentImGui {
+ public:
+  explicit CurrentImGui(ImGuiContext* ctx) : previous_(ImGui::GetCurrentContext()) {
+    ImGui::SetCurrentContext(ctx);
+  }
+  ~CurrentImGui() { ImGui::SetCurrentContext(previous_); }
+  CurrentImGui(const CurrentImGui&) = delete;
+  CurrentImGui& operator=(const CurrentImGui&) = delete;
+
+ private:
+  ImGuiContext* previous_;
+};
+
+// Moves the draw data of a frame that fills `vp` of a larger framebuffer: the backend maps
+// DisplayPos..DisplayPos + DisplaySize onto the whole framebuffer, so a display that starts
+// the viewport's offset before the frame's origin puts frame pixel (0, 0) at the viewport's
+// top-left. Every clip rectangle is held to the frame first (text pushes a huge one), so
+// nothing lands outside the viewport. Over a whole framebuffer nothing moves.
+void placeDrawData(ImDrawData* data, const TextLayer::Placement& where) {
+  const Viewport& vp = where.viewport;
+  const float w = static_cast<float>(vp.width), h = static_cast<float>(vp.height);
+  for (int i = 0; i < data->CmdListsCount; ++i)
+    for (ImDrawCmd& cmd : data->CmdLists[i]->CmdBuffer) {
+      ImVec4& r = cmd.ClipRect;
+      r = ImVec4(std::clamp(r.x, 0.0f, w), std::clamp(r.y, 0.0f, h), std::clamp(r.z, 0.0f, w),
+                 std::clamp(r.w, 0.0f, h));
+    }
+  const int top = where.target_height - vp.y - vp.height;  // viewport rows above the frame
+  data->DisplayPos = ImVec2(-static_cast<float>(vp.x), -static_cast<float>(top));
+  data->DisplaySize = ImVec2(static_cast<float>(where.target_width), static_cast<float>(where.target_height));
+}
+
 }  // namespace
 
-TextLayer::TextLayer(int width, int height) : width_(width), height_(height) {
+TextLayer::TextLayer() {
   IMGUI_CHECKVERSION();
-  ImGuiContext* previous = ImGui::GetCurrentContext();
+  // CreateContext makes the new context current when none is: the caller's (or none) is
+  // restored at the end either way
+  CurrentImGui current(ImGui::GetCurrentContext());
   ctx_ = ImGui::CreateContext();
   ImGui::SetCurrentContext(ctx_);
   ImGuiIO& io = ImGui::GetIO();
@@ -50,15 +85,17 @@ TextLayer::TextLayer(int width, int height) : width_(width), height_(height) {
   style.Colors[ImGuiCol_TitleBgCollapsed] = style.Colors[ImGuiCol_TitleBg];
 
   if (!ImGui_ImplOpenGL3_Init("#version 330 core")) {
-    ImGui::DestroyContext(ctx_);
+    ImGui::DestroyContext(ctx_);  // makes no context current: `current` restores the caller's
     throw RenderError("render: ImGui OpenGL 3 backend failed to initialise");
   }
-  if (previous) ImGui::SetCurrentContext(previous);
 }
 
 TextLayer::~TextLayer() {
-  ImGui::SetCurrentContext(ctx_);
-  ImGui_ImplOpenGL3_Shutdown();
+  {
+    CurrentImGui current(ctx_);
+    ImGui_ImplOpenGL3_Shutdown();
+  }
+  // DestroyContext leaves the current context alone unless it is the one destroyed
   ImGui::DestroyContext(ctx_);
 }
 
@@ -112,8 +149,11 @@ void TextLayer::prepareFonts(const std::vector<PlacedText>& texts, const viz::Ov
 
 ImFont* TextLayer::pick(float size_px) const { return fonts_[sizeIndex(size_px)]; }
 
-void TextLayer::draw(const std::vector<PlacedText>& texts, const viz::Overlay& overlay) {
-  ImGui::SetCurrentContext(ctx_);
+void TextLayer::draw(const std::vector<PlacedText>& texts, const viz::Overlay& overlay,
+                     const Placement& where) {
+  CurrentImGui current(ctx_);
+  width_ = where.viewport.width;
+  height_ = where.viewport.height;
   ImGuiIO& io = ImGui::GetIO();
   io.DisplaySize = ImVec2(static_cast<float>(width_), static_cast<float>(height_));
   io.DeltaTime = 1.0f / 30.0f;
@@ -128,6 +168,7 @@ void TextLayer::draw(const std::vector<PlacedText>& texts, const viz::Overlay& o
   for (const PlacedText& t : texts) addText(t);
   if (overlay.visible) addOverlay(overlay);
   ImGui::Render();
+  placeDrawData(ImGui::GetDrawData(), where);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
 

@@ -6,6 +6,36 @@
 // rectangle of the image (y up in world, y down in pixels). Geometry is given in the panel's
 // world units unless a field says px. Widths and sizes are in pixels of the final image, so a
 // builder scales them with the image size. Items are drawn in order; text always last, on top.
+//
+// Order contracts. render/ (FrameBatch) reads the item order for speed; these rules say exactly
+// what it does, so that a builder can rely on them and keep the fast paths:
+//  1. Clear colour. When the first panel has an opaque background (alpha 1) and its viewport,
+//     rounded to whole pixels, covers the whole frame, that background is the colour the
+//     frame starts as (Frame::background is then unused) and no rectangle is drawn for it.
+//     Every other panel with background alpha > 0 draws its rectangle, clipped to its viewport.
+//  2. CPU strokes. On that first, covering panel only, the leading run of items that are each
+//     a Polyline with at least 2 points, solid (dash_px 0), width_px > 0, one opaque colour
+//     (color with alpha 1; or, when colors has one entry per point, all entries equal and
+//     opaque) and every segment exactly along x or y in pixels goes to the CPU raster
+//     (render/axis_lines.h) instead of the GPU, when the target takes background rows
+//     (single-sampled). The first item that is anything else (another kind, text included, or
+//     a polyline failing any condition) ends the run; it and all later items go to the GPU.
+//     Pixels equal the GPU path's within one level, so put grids and borders first.
+//  3. Polygon feather. A Polygon's 1 px anti-aliased edge is left out when the item right
+//     after it, in the same panel, is its own outline: a closed, solid Polyline of width_px
+//     >= 2.1 with exactly the same points in the same order, opaque (color alpha 1; or, when
+//     colors has one entry per point, every entry alpha 1). That outline covers the edge
+//     fully, so the picture is the same; any other item in between keeps the feather.
+//  4. Blending. A translucent Polyline blends once per pixel however its segments overlap;
+//     separate items blend over each other in order. A Polygon fill and its feather do not
+//     overlap.
+//  5. Culling inside render/: an open, one-colour (no per-point colours), solid Polyline of
+//     more than 2 points drops each point that lies within 0.01 px of the kept segment that
+//     replaces it (render/simplify.h); an arrow whose direction is zero in pixels, a Polygon
+//     that does not triangulate and a Raster whose texels do not match width x height are
+//     not drawn. Nothing else is culled: items outside their panel cost their full price.
+//  6. Text. Text items of all panels are drawn after all geometry, panel by panel in item
+//     order, then the Overlay; text is never clipped to its panel.
 #include <string>
 #include <variant>
 #include <vector>

@@ -9,7 +9,7 @@
 
 #include "render/axis_lines.h"
 #include "render/frame_batch.h"
-#include "render/renderer.h"
+#include "render/offscreen_renderer.h"
 
 namespace ambient::render {
 namespace {
@@ -67,7 +67,7 @@ viz::Frame gridFrame() {
 image::Image render(const viz::Frame& f, bool cpu) {
   RenderOptions o{kW, kH, 0};
   o.cpu_axis_lines = cpu;
-  Renderer r(o);
+  OffscreenRenderer r(o);
   return r.draw(f);
 }
 

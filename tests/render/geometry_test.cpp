@@ -5,7 +5,7 @@
 
 #include "pixel_frame.h"
 #include "render/frame_batch.h"
-#include "render/renderer.h"
+#include "render/offscreen_renderer.h"
 
 namespace ambient::render {
 namespace {

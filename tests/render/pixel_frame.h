@@ -1,7 +1,7 @@
 #pragma once
 // Shared by the exact-pixel render tests: a small frame whose one panel maps world units 1:1
 // onto pixels (y up from the bottom), and one renderer of that size for the whole test program.
-#include "render/renderer.h"
+#include "render/offscreen_renderer.h"
 
 namespace ambient::render::pixel_test {
 
@@ -21,8 +21,8 @@ inline viz::Frame pixelFrame() {
   return f;
 }
 
-inline Renderer& renderer() {
-  static Renderer r(RenderOptions{kW, kH, 0});
+inline OffscreenRenderer& renderer() {
+  static OffscreenRenderer r(RenderOptions{kW, kH, 0});
   return r;
 }
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string>
 
-#include "render/renderer.h"
+#include "render/offscreen_renderer.h"
 #include "viz/figure_layout.h"
 #include "viz/plot.h"
 
@@ -18,8 +18,8 @@ using viz::PlotSeries;
 
 constexpr int kW = 480, kH = 360;
 
-render::Renderer& renderer() {
-  static render::Renderer r(render::RenderOptions{kW, kH, 0});
+render::OffscreenRenderer& renderer() {
+  static render::OffscreenRenderer r(render::RenderOptions{kW, kH, 0});
   return r;
 }
 

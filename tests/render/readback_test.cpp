@@ -1,4 +1,4 @@
-// Banded read back (Renderer::drawInBands, the video path) against the whole-image read back.
+// Banded read back (OffscreenRenderer::drawInBands, the video path) against the whole-image read back.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "pixel_frame.h"
-#include "render/gl_context.h"
-#include "render/renderer.h"
+#include "render/offscreen_target.h"
+#include "render/offscreen_renderer.h"
 
 namespace ambient::render {
 namespace {
@@ -60,16 +60,16 @@ TEST(Readback, BandsReassembleToTheWholeImageTopDown) {
 }
 
 TEST(Readback, MultisampledRendererRefusesBands) {
-  Renderer msaa(RenderOptions{kW, kH, 4});
+  OffscreenRenderer msaa(RenderOptions{kW, kH, 4});
   EXPECT_THROW(msaa.drawInBands(asymmetricFrame(), 16, [](const uint8_t*, int, int) {}), RenderError);
   EXPECT_THROW(renderer().drawInBands(asymmetricFrame(), 0, [](const uint8_t*, int, int) {}), RenderError);
 }
 
 TEST(Background, FillsEveryPixelWithTheClearColourAtAnySize) {
-  // the background is uploaded in 16-row bands (GlContext::uploadRows): sizes that are not a
+  // the background is uploaded in 16-row bands (TextureRows::upload): sizes that are not a
   // multiple of the band, and a second colour after the first, must still cover every pixel
   for (const auto& [w, h] : {std::pair{70, 37}, std::pair{64, 48}, std::pair{3, 1}}) {
-    Renderer r(RenderOptions{w, h, 0});
+    OffscreenRenderer r(RenderOptions{w, h, 0});
     viz::Frame f;
     f.width = w;
     f.height = h;
@@ -92,22 +92,25 @@ TEST(Background, MatchesTheMultisampledRenderersClear) {
   // the multisampled renderer still clears with glClear: both give the same background
   viz::Frame f = pixelFrame();
   f.background = {0.2f, 0.4f, 0.6f, 1};
-  Renderer msaa(RenderOptions{kW, kH, 4});
+  OffscreenRenderer msaa(RenderOptions{kW, kH, 4});
   EXPECT_EQ(renderer().draw(f).rgba, msaa.draw(f).rgba);
 }
 
 TEST(Background, RowUploadsOutsideTheFramebufferAreRefused) {
-  GlContext ctx(8, 6, 0);
-  ctx.makeCurrent();
+  OffscreenTarget ctx({8, 6, 0});
+  ctx.bind();
   const std::vector<uint32_t> rows(8 * 6, 0xff00ff00u);
-  EXPECT_NO_THROW(ctx.uploadRows(0, 6, rows.data(), false));
-  EXPECT_NO_THROW(ctx.uploadRows(2, 4, rows.data(), true));
-  EXPECT_THROW(ctx.uploadRows(4, 3, rows.data(), false), RenderError);
-  EXPECT_THROW(ctx.uploadRows(-1, 2, rows.data(), true), RenderError);
+  EXPECT_NO_THROW(ctx.uploadRows(0, 0, 8, 6, rows.data(), false));
+  EXPECT_NO_THROW(ctx.uploadRows(0, 2, 8, 4, rows.data(), true));
+  EXPECT_THROW(ctx.uploadRows(0, 4, 8, 3, rows.data(), false), RenderError);
+  EXPECT_THROW(ctx.uploadRows(0, -1, 8, 2, rows.data(), true), RenderError);
+  // columns too: a sub-rectangle inside, and one that leaves the right edge
+  EXPECT_NO_THROW(ctx.uploadRows(3, 1, 5, 2, rows.data(), false));
+  EXPECT_THROW(ctx.uploadRows(4, 1, 5, 2, rows.data(), true), RenderError);
   // and the multisampled framebuffer has no texture to upload into
-  GlContext msaa(8, 6, 4);
-  msaa.makeCurrent();
-  EXPECT_THROW(msaa.uploadRows(0, 1, rows.data(), true), RenderError);
+  OffscreenTarget msaa({8, 6, 4});
+  msaa.bind();
+  EXPECT_THROW(msaa.uploadRows(0, 0, 8, 1, rows.data(), true), RenderError);
 }
 
 }  // namespace

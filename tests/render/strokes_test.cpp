@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "pixel_frame.h"
-#include "render/renderer.h"
+#include "render/offscreen_renderer.h"
 
 namespace ambient::render {
 namespace {
@@ -197,7 +197,7 @@ TEST(Strokes, SameFrameGivesIdenticalBytes) {
   const viz::Frame f = busyFrame();
   image::Image a = renderer().draw(f);
   image::Image b = renderer().draw(f);
-  Renderer other(RenderOptions{kW, kH, 0});
+  OffscreenRenderer other(RenderOptions{kW, kH, 0});
   image::Image c = other.draw(f);
   EXPECT_EQ(a.rgba, b.rgba);
   EXPECT_EQ(a.rgba, c.rgba);
@@ -217,15 +217,15 @@ TEST(Strokes, StencilMarksCarryOverFramesWithoutChangingPixels) {
     l.width_px = 2;
     f.panels[0].items.push_back(l);
   }
-  Renderer fresh(RenderOptions{kW, kH, 0});
+  OffscreenRenderer fresh(RenderOptions{kW, kH, 0});
   const image::Image want = fresh.draw(f);
-  Renderer reused(RenderOptions{kW, kH, 0});
+  OffscreenRenderer reused(RenderOptions{kW, kH, 0});
   for (int frame = 0; frame < 4; ++frame)
     ASSERT_EQ(reused.draw(f).rgba, want.rgba) << "frame " << frame;
 }
 
 TEST(Strokes, MultisampledSquareIsExactInsideAndOutside) {
-  Renderer msaa(RenderOptions{kW, kH, 4});
+  OffscreenRenderer msaa(RenderOptions{kW, kH, 4});
   viz::Frame f = pixelFrame();
   f.panels[0].items.push_back(viz::Polygon{{{10, 8}, {30, 8}, {30, 28}, {10, 28}}, kRed});
   image::Image img = msaa.draw(f);

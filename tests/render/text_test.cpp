@@ -1,7 +1,7 @@
 // OSMesa checks of text items and the ImGui overlay: where ink lands, rotation, corners.
 #include <gtest/gtest.h>
 
-#include "render/renderer.h"
+#include "render/offscreen_renderer.h"
 
 namespace ambient::render {
 namespace {
@@ -38,8 +38,8 @@ Box inked(const image::Image& img) {
   return b;
 }
 
-Renderer& renderer() {
-  static Renderer r(RenderOptions{kW, kH, 0});
+OffscreenRenderer& renderer() {
+  static OffscreenRenderer r(RenderOptions{kW, kH, 0});
   return r;
 }
 
@@ -132,7 +132,7 @@ TEST(Text, OverlayDrawsInTheRequestedCorner) {
 TEST(Text, OverlayIsTheSameOnItsFirstAndLaterFrames) {
   viz::Frame f = blankFrame();
   f.overlay = {true, "State", {"t = 1.00 s"}, {0, 0}, 14};
-  Renderer fresh(RenderOptions{kW, kH, 0});
+  OffscreenRenderer fresh(RenderOptions{kW, kH, 0});
   image::Image first = fresh.draw(f);
   image::Image second = fresh.draw(f);
   EXPECT_EQ(first.rgba, second.rgba);

@@ -1,11 +1,12 @@
-// OSMesa context, framebuffer objects and read back. Raw GL: see gl_context.h.
-#include "render/gl_context.h"
+// OSMesa context, framebuffer objects and read back. Raw GL: see offscreen_target.h.
+#include "render/offscreen_target.h"
 
 #include <GL/osmesa.h>
 #include <GL/gl.h>
 #include <GL/glext.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 
@@ -13,9 +14,38 @@
 
 namespace ambient::render {
 
-GlContext::GlContext(int width, int height, int msaa)
-    : width_(width), height_(height), msaa_(msaa) {
-  if (width <= 0 || height <= 0) throw RenderError("render: image size must be positive");
+namespace {
+// `rows` rows of `row_bytes` each from bottom-up `src` into top-down `dst` (no GL_MESA_pack_invert)
+void copyRowsFlipped(const uint8_t* src, uint8_t* dst, int rows, size_t row_bytes) {
+  for (int y = 0; y < rows; ++y)
+    std::memcpy(dst + y * row_bytes, src + static_cast<size_t>(rows - 1 - y) * row_bytes, row_bytes);
+}
+
+// a GL error left by drawing or reading back, as a RenderError
+void checkGlError() {
+  if (GLenum err = glGetError(); err != GL_NO_ERROR)
+    throw RenderError("render: GL error " + std::to_string(err) + " during draw/read back");
+}
+
+// whether the current context offers GL_MESA_pack_invert (rows read back top-down)
+bool hasPackInvert() {
+  GLint extensions = 0;
+  glGetIntegerv(GL_NUM_EXTENSIONS, &extensions);
+  for (GLint i = 0; i < extensions; ++i) {
+    const char* name = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, static_cast<GLuint>(i)));
+    if (name && std::strcmp(name, "GL_MESA_pack_invert") == 0) return true;
+  }
+  return false;
+}
+}  // namespace
+
+OffscreenTarget::OffscreenTarget(const OffscreenOptions& o)
+    : width_(o.width), height_(o.height), msaa_(o.msaa) {
+  if (width_ <= 0 || height_ <= 0) throw RenderError("render: image size must be positive");
+  // llvmpipe reads its thread count when OSMesa creates its screen (the first context);
+  // a value the user set stays
+  if (o.rasterizer_threads >= 0)
+    setenv("LP_NUM_THREADS", std::to_string(o.rasterizer_threads).c_str(), 0);
 
   // core profile 3.3, no depth/stencil in OSMesa's own buffer: we draw into our FBO
   const int attribs[] = {OSMESA_FORMAT,          OSMESA_RGBA,
@@ -39,22 +69,45 @@ GlContext::GlContext(int width, int height, int msaa)
   GLint max_samples = 0;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
   if (msaa_ > max_samples) msaa_ = max_samples;
-  createFramebuffers();
+  pack_invert_ = hasPackInvert();
+  try {
+    createFramebuffers();
+  } catch (...) {
+    deleteFramebuffers();
+    OSMesaDestroyContext(ctx);
+    throw;
+  }
 }
 
-GlContext::~GlContext() {
+OffscreenTarget::~OffscreenTarget() {
   auto ctx = static_cast<OSMesaContext>(osmesa_);
   OSMesaMakeCurrent(ctx, osmesa_buffer_.data(), GL_UNSIGNED_BYTE, 4, 4);
-  glDeleteFramebuffers(1, &draw_fbo_);
-  if (draw_color_) glDeleteRenderbuffers(1, &draw_color_);
-  if (draw_texture_) glDeleteTextures(1, &draw_texture_);
-  glDeleteRenderbuffers(1, &draw_depth_);
-  if (resolve_fbo_) glDeleteFramebuffers(1, &resolve_fbo_);
-  if (resolve_color_) glDeleteRenderbuffers(1, &resolve_color_);
+  deleteFramebuffers();
   OSMesaDestroyContext(ctx);
 }
 
-void GlContext::createFramebuffers() {
+void OffscreenTarget::resize(int width, int height) {
+  if (width == width_ && height == height_) return;
+  if (width <= 0 || height <= 0) throw RenderError("render: image size must be positive");
+  bind();
+  deleteFramebuffers();
+  width_ = width;
+  height_ = height;
+  epoch_ = newEpoch();  // a new depth/stencil buffer holds none of the old marks
+  createFramebuffers();
+}
+
+void OffscreenTarget::deleteFramebuffers() {
+  if (draw_fbo_) glDeleteFramebuffers(1, &draw_fbo_);
+  if (draw_color_) glDeleteRenderbuffers(1, &draw_color_);
+  if (draw_texture_) glDeleteTextures(1, &draw_texture_);
+  if (draw_depth_) glDeleteRenderbuffers(1, &draw_depth_);
+  if (resolve_fbo_) glDeleteFramebuffers(1, &resolve_fbo_);
+  if (resolve_color_) glDeleteRenderbuffers(1, &resolve_color_);
+  draw_fbo_ = draw_color_ = draw_texture_ = draw_depth_ = resolve_fbo_ = resolve_color_ = 0;
+}
+
+void OffscreenTarget::createFramebuffers() {
   // draw target: colour + depth/stencil (stencil keeps translucent strokes from double blending)
   glGenFramebuffers(1, &draw_fbo_);
   glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
@@ -94,68 +147,29 @@ void GlContext::createFramebuffers() {
   }
   glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
 
-  // top-down read back if Mesa offers it, else a scratch buffer for the row flip
-  GLint extensions = 0;
-  glGetIntegerv(GL_NUM_EXTENSIONS, &extensions);
-  for (GLint i = 0; i < extensions && !pack_invert_; ++i) {
-    const char* name = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, static_cast<GLuint>(i)));
-    pack_invert_ = name && std::strcmp(name, "GL_MESA_pack_invert") == 0;
-  }
-  if (!pack_invert_) scratch_.resize(static_cast<size_t>(width_) * height_ * 4);
+  // a scratch buffer for the row flip where Mesa cannot read rows top-down
+  scratch_.assign(pack_invert_ ? 0 : static_cast<size_t>(width_) * height_ * 4, 0);
 }
 
-void GlContext::makeCurrent() {
+void OffscreenTarget::bind() {
   auto ctx = static_cast<OSMesaContext>(osmesa_);
   if (OSMesaGetCurrentContext() != ctx)
     OSMesaMakeCurrent(ctx, osmesa_buffer_.data(), GL_UNSIGNED_BYTE, 4, 4);
-  // the viewport starts at the size of OSMesa's tiny buffer: always the whole image
+  // the viewport starts at the size of OSMesa's tiny buffer: the whole image until the
+  // renderer sets its own
   glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
   glViewport(0, 0, width_, height_);
 }
 
-namespace {
-constexpr int kFillRows = 16;  // 120 KB at 1920 px: the fastest band size measured
-
-// `rows` rows of `row_bytes` each from bottom-up `src` into top-down `dst` (no GL_MESA_pack_invert)
-void copyRowsFlipped(const uint8_t* src, uint8_t* dst, int rows, size_t row_bytes) {
-  for (int y = 0; y < rows; ++y)
-    std::memcpy(dst + y * row_bytes, src + static_cast<size_t>(rows - 1 - y) * row_bytes, row_bytes);
-}
-
-// a GL error left by drawing or reading back, as a RenderError
-void checkGlError() {
-  if (GLenum err = glGetError(); err != GL_NO_ERROR)
-    throw RenderError("render: GL error " + std::to_string(err) + " during draw/read back");
-}
-}  // namespace
-
-void GlContext::uploadRows(int y, int rows, const uint32_t* pixels, bool repeated) {
+void OffscreenTarget::uploadRows(int x, int y, int width, int rows, const uint32_t* pixels,
+                                 bool repeated) {
   if (!draw_texture_) throw RenderError("render: row upload needs a single-sampled framebuffer");
-  if (y < 0 || rows < 0 || y + rows > height_)
-    throw RenderError("render: rows " + std::to_string(y) + " to " + std::to_string(y + rows) +
-                      " lie outside the " + std::to_string(height_) + "-row framebuffer");
-  glBindTexture(GL_TEXTURE_2D, draw_texture_);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  if (!repeated) {
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, y, width_, rows, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
-  } else {
-    // one row copied into a band of kFillRows (kept while the row stays the same), the band
-    // uploaded as often as it takes
-    const size_t row_bytes = static_cast<size_t>(width_) * 4;
-    if (fill_band_.size() != static_cast<size_t>(width_) * kFillRows ||
-        std::memcmp(fill_band_.data(), pixels, row_bytes) != 0) {
-      fill_band_.resize(static_cast<size_t>(width_) * kFillRows);
-      for (int r = 0; r < kFillRows; ++r)
-        std::memcpy(fill_band_.data() + static_cast<size_t>(r) * width_, pixels, row_bytes);
-    }
-    for (int y0 = y; y0 < y + rows; y0 += kFillRows)
-      glTexSubImage2D(GL_TEXTURE_2D, 0, 0, y0, width_, std::min(kFillRows, y + rows - y0), GL_RGBA,
-                      GL_UNSIGNED_BYTE, fill_band_.data());
-  }
-  glBindTexture(GL_TEXTURE_2D, 0);
+  checkRowsInside(x, y, width, rows, width_, height_);
+  rows_.upload(draw_texture_, x, y, width, rows, pixels, repeated);
 }
 
-void GlContext::readPixels(uint8_t* rgba) {
+void OffscreenTarget::readPixels(uint8_t* rgba) {
+  bind();
   // resolve samples into the single-sample target (scissor would limit the blit)
   GLuint source = draw_fbo_;
   glDisable(GL_SCISSOR_TEST);
@@ -183,7 +197,7 @@ void GlContext::readPixels(uint8_t* rgba) {
   checkGlError();
 }
 
-void GlContext::beginBands() {
+void OffscreenTarget::beginBands() {
   if (msaa_ > 0) throw RenderError("render: banded read back needs a single-sampled framebuffer");
   glDisable(GL_SCISSOR_TEST);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
@@ -191,7 +205,7 @@ void GlContext::beginBands() {
   if (pack_invert_) glPixelStorei(GL_PACK_INVERT_MESA, GL_TRUE);
 }
 
-void GlContext::readBand(int y0, int rows) {
+void OffscreenTarget::readBand(int y0, int rows) {
   const size_t row = static_cast<size_t>(width_) * 4;
   if (band_.size() < row * rows) band_.resize(row * rows);
   // image row y is GL row height - 1 - y: the band is GL rows [height - y0 - rows, height - y0)
@@ -205,7 +219,7 @@ void GlContext::readBand(int y0, int rows) {
   }
 }
 
-void GlContext::finishBands() {
+void OffscreenTarget::finishBands() {
   if (pack_invert_) glPixelStorei(GL_PACK_INVERT_MESA, GL_FALSE);
   glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
   checkGlError();
