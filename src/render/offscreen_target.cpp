@@ -5,7 +5,6 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
-#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <string>
