@@ -102,11 +102,10 @@ void yieldToEncoder() { setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 5
 int renderFrames(const scene::SceneSpec& spec, const RenderArgs& args, OutputKind kind, int total,
                  const std::function<viz::Frame(int)>& frameAt) {
   const auto [first, last] = frameRange(args.frames, total);
+  study::PipelineJob job;
   // while x264 keeps both cores busy, llvmpipe rasterizing on this thread (no rasterizer
   // threads to hand work to) costs the least CPU; a user's LP_NUM_THREADS still wins
-  if (kind == OutputKind::Video && spec.render.msaa == 0) setenv("LP_NUM_THREADS", "0", 0);
-
-  study::PipelineJob job;
+  job.rasterizer_threads = kind == OutputKind::Video && spec.render.msaa == 0 ? 0 : -1;
   job.output = kind == OutputKind::Video ? study::FrameOutput::Video : study::FrameOutput::Sequence;
   job.path = args.output;
   job.first = first;

@@ -20,7 +20,7 @@
 #include "bench/x264_bench.h"
 #include "output/yuv_convert.h"
 #include "bench/render_bench.h"
-#include "render/renderer.h"
+#include "render/offscreen_renderer.h"
 #include "scene/load_scene.h"
 #include "bench/beanie_bench.h"
 #include "bench/vortex_bench.h"
@@ -64,8 +64,8 @@ void benchStages(const BenchOptions& a, const scene::SceneSpec& spec, output::X2
   for (int i = 0; i < n; ++i) frames.push_back(anim->frameAt(tl.frameTime(i)));
   const double build_ms = msSince(t0) / n - sim_ms;
   // draw and read back
-  setenv("LP_NUM_THREADS", "0", 0);  // as a video render: rasterize on this thread
-  render::Renderer renderer({spec.render.width, spec.render.height, spec.render.msaa});
+  // as a video render: rasterize on this thread
+  render::OffscreenRenderer renderer({spec.render.width, spec.render.height, spec.render.msaa, true, 0});
   image::Image img;
   double draw = 0, read = 0;
   std::vector<image::Image> images;
@@ -271,8 +271,7 @@ void benchVortex() {
   viz::VortexHistory history;
   history.add({0, sim::VortexState(spec.vortex().body, {0, 0}, 0, {0.1, 0}, x, y, k)});
   viz::VortexView view(spec.view, spec.vortex().ejection, spec.title, spec.render.scale, 1920, 1080);
-  setenv("LP_NUM_THREADS", "0", 0);  // as a video render: rasterize on this thread
-  render::Renderer renderer({1920, 1080, 0});
+  render::OffscreenRenderer renderer({1920, 1080, 0, true, 0});  // as a video render: rasterize on this thread
   image::Image img;
   double build = 0, draw = 0;
   const int reps = 30;

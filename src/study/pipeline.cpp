@@ -8,7 +8,7 @@
 #include "output/bounded_queue.h"
 #include "output/mp4_sink.h"
 #include "output/png_sink.h"
-#include "render/renderer.h"
+#include "render/offscreen_renderer.h"
 #include "study/output_path.h"
 
 namespace ambient::study {
@@ -26,7 +26,7 @@ void call(const std::function<void()>& f) {
 }  // namespace
 
 void writeStill(const viz::Frame& frame, int msaa, const std::string& path) {
-  render::Renderer renderer({frame.width, frame.height, msaa});
+  render::OffscreenRenderer renderer({frame.width, frame.height, msaa});
   const image::Image image = renderer.draw(frame);
   makeParentDirectories(path);
   auto sink = output::makePngSink(path);
@@ -38,7 +38,7 @@ PipelineResult runPipeline(const scene::RenderSpec& spec, const PipelineJob& job
                            const PipelineHooks& hooks) {
   const bool is_video = job.output == FrameOutput::Video;
   const int w = spec.width, h = spec.height;
-  render::Renderer renderer({w, h, spec.msaa});
+  render::OffscreenRenderer renderer({w, h, spec.msaa, true, job.rasterizer_threads});
   auto stop = [&] { return hooks.stop && hooks.stop(); };
 
   std::unique_ptr<output::FrameSink> sink;

@@ -22,6 +22,7 @@ struct PipelineJob {
   std::string path;              // the .mp4 file, or the directory of the PNG sequence
   int first = 0, last = 0;       // frames [first, last); a video numbers them from 0
   std::function<viz::Frame(int)> frameAt;  // on the simulation thread, i increasing
+  int rasterizer_threads = -1;   // llvmpipe's LP_NUM_THREADS (render::RenderOptions; -1: as set)
 };
 
 struct PipelineHooks {

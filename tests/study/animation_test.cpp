@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "image/compare.h"
-#include "render/renderer.h"
+#include "render/offscreen_renderer.h"
 #include "scene/load_scene.h"
 #include "study/animation.h"
 
@@ -14,7 +14,7 @@ const std::string kScenes = std::string(AMBIENT_SOURCE_DIR) + "/scenes/";
 
 // every pixel of two frames equal
 void expectSamePicture(const viz::Frame& a, const viz::Frame& b, const std::string& what) {
-  render::Renderer renderer({a.width, a.height, 0});
+  render::OffscreenRenderer renderer({a.width, a.height, 0});
   const image::Image ia = renderer.draw(a);
   const image::Image ib = renderer.draw(b);
   image::CompareOptions exact;
