@@ -79,7 +79,8 @@ if [ "$KIND" = mp4 ]; then
       [ "$frames" = "$TOTAL" ] && pass "complete: $frames frames" || fail "exit 0 with $frames of $TOTAL frames"
     elif [ -n "$frames" ] && [ "$frames" -ge 1 ] && [ "$frames" -lt "$TOTAL" ]; then
       pass "interrupted: a shorter video of $frames frames"
-      contains interrupted render.err "interrupted"
+      # a second signal may end the process between the rename and the note
+      [ "$COUNT" -eq 1 ] && contains interrupted render.err "interrupted"
     else
       fail "interrupted video has '$frames' frames"
     fi
