@@ -31,7 +31,7 @@ int runRender(const RenderArgs& args);
 
 struct SimulateArgs : SceneArgs {
   std::string csv;                 // per-sample table (required unless --metric)
-  double every = 0;                // s between rows; 0 = the default 0.1 s
+  double every = 0.1;              // s between rows
   std::string vortices_csv, ejections_csv;
   bool metric = false;             // print the [sweep] metric of this single point
 };

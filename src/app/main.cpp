@@ -2,6 +2,7 @@
 // The CLI: parses options, runs a subcommand, maps errors onto exit codes (errors.h).
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 
@@ -99,6 +100,37 @@ CLI::App* addBench(CLI::App& app, BenchArgs& a) {
   return c;
 }
 
+// "did you mean" for a mistyped subcommand ("rendr") or option ("--widht") of the command line
+// that CLI11 refused; empty when nothing is near enough
+std::string suggestion(const CLI::App& app, int argc, char** argv) {
+  if (argc < 2) return "";
+  std::vector<std::string> names;
+  const CLI::App* sub = nullptr;
+  for (const CLI::App* c : app.get_subcommands({})) {
+    names.push_back(c->get_name());
+    if (c->get_name() == argv[1]) sub = c;
+  }
+  const std::string first = argv[1];
+  if (!sub) {
+    if (first.empty() || first[0] == '-') return "";
+    const std::string hint = scene::suggestKey(first, names);
+    return hint.empty() ? "" : "unknown command '" + first + "' (did you mean '" + hint + "'?)";
+  }
+  // the first --long word that is not one of the subcommand's options
+  std::vector<std::string> options;
+  for (const CLI::Option* o : sub->get_options())
+    for (const std::string& n : o->get_lnames()) options.push_back("--" + n);
+  for (int i = 2; i < argc; ++i) {
+    std::string word = argv[i];
+    if (word.rfind("--", 0) != 0) continue;
+    word = word.substr(0, word.find('='));
+    if (std::find(options.begin(), options.end(), word) != options.end()) continue;
+    const std::string hint = scene::suggestKey(word, options);
+    if (!hint.empty()) return "unknown option '" + word + "' (did you mean '" + hint + "'?)";
+  }
+  return "";
+}
+
 int fail(int code, const std::string& message) {
   std::fprintf(stderr, "ambient: %s\n", message.c_str());
   return code;
@@ -127,6 +159,10 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    const std::string hint = e.get_exit_code() == 0 ? "" : suggestion(app, argc, argv);
+    if (!hint.empty()) return fail(kBadInput, hint + "; see ambient " +
+                                                  (argc > 1 && hint.rfind("unknown option", 0) == 0 ? std::string(argv[1]) + " " : "") +
+                                                  "--help");
     const int code = app.exit(e);
     return code == 0 ? kOk : kBadInput;
   }

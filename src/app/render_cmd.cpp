@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <exception>
 #include <functional>
+#include <sstream>
 #include <thread>
 #include <sys/resource.h>
 #include <unistd.h>
@@ -56,6 +57,31 @@ std::vector<std::string> overridesFor(const RenderArgs& a) {
   return sets;
 }
 
+// the validated spec; an error about a value that a render option set names that option
+// ("--width 0: ..."), not the --set it became
+scene::SceneSpec specFor(const scene::SceneDocument& doc, const RenderArgs& a) {
+  try {
+    return doc.spec(overridesFor(a));
+  } catch (const scene::SceneError& e) {
+    std::string message = e.what();
+    const std::pair<const char*, bool> given[] = {{"width", a.width.has_value()},
+                                                  {"height", a.height.has_value()},
+                                                  {"fps", a.fps.has_value()},
+                                                  {"crf", a.crf.has_value()},
+                                                  {"preset", !a.preset.empty()}};
+    for (const auto& [option, typed] : given) {
+      if (!typed) continue;
+      const std::string set = std::string("--set render.") + option + "=";
+      if (message.rfind(set, 0) != 0) continue;
+      std::string value = message.substr(set.size(), message.find(':') - set.size());
+      if (value.size() > 1 && value.front() == '"') value = value.substr(1, value.size() - 2);
+      message = std::string("--") + option + " " + value + message.substr(message.find(':'));
+      break;
+    }
+    throw scene::SceneError(message);
+  }
+}
+
 // "A:B", "A:" or ":B" -> [first, last) within [0, frames)
 std::pair<int, int> frameRange(const std::string& text, int frames) {
   if (text.empty()) return {0, frames};
@@ -65,6 +91,9 @@ std::pair<int, int> frameRange(const std::string& text, int frames) {
     const std::string a = text.substr(0, colon), b = text.substr(colon + 1);
     const int first = a.empty() ? 0 : std::stoi(a);
     const int last = b.empty() ? frames : std::stoi(b);
+    if (!a.empty() && !b.empty() && first >= last)
+      throw UsageError("--frames " + text + " is reversed or empty: A:B renders frames A..B-1, so A "
+                       "must be less than B (e.g. --frames " + b + ":" + a + ")");
     if (first < 0 || last > frames || first >= last)
       throw UsageError("--frames " + text + " is outside the scene's 0:" + std::to_string(frames) +
                        " frames");
@@ -161,12 +190,39 @@ int renderSweep(const scene::SceneDocument& doc, const scene::SceneSpec& spec, c
   return kOk;
 }
 
+std::string formatSeconds(double t) {
+  std::ostringstream s;
+  s << t;
+  return s.str();
+}
+
+// options that would otherwise be accepted and ignored, or quietly reinterpreted
+void checkStillOptions(const scene::SceneSpec& spec, const RenderArgs& args, OutputKind kind) {
+  if (args.at) {
+    const std::string at = "--at " + formatSeconds(*args.at);
+    if (!(*args.at >= 0)) throw UsageError(at + ": the simulated time must be >= 0 s");
+    if (*args.at > spec.simulate.t_end)
+      throw UsageError(at + ": after the scene's end, t_end = " + formatSeconds(spec.simulate.t_end) +
+                       " s (simulate longer with --set simulate.t_end=" + formatSeconds(*args.at) + ")");
+  }
+  const bool figure = kind == OutputKind::Still && spec.figure.present && !args.at && !args.sweep;
+  if (!args.data.empty() && kind == OutputKind::Still && !args.sweep && !figure)
+    throw UsageError("--data writes the data of a [figure]: " +
+                     (spec.figure.present ? "without --at (which draws the system at one time)"
+                                          : args.scene + " has no [figure] section (for the run's data use "
+                                                         "ambient simulate --csv)"));
+  if (figure && args.width && args.height)
+    throw UsageError("a [figure] keeps the aspect of its width_in x height_in (" +
+                     formatSeconds(spec.figure.width_in) + " x " + formatSeconds(spec.figure.height_in) +
+                     " in): give --width or --height, not both (or set figure.width_in/height_in)");
+}
+
 }  // namespace
 
 int runRender(const RenderArgs& args) {
   const OutputKind kind = outputKind(args.output);
   const scene::SceneDocument doc(args.scene);
-  scene::SceneSpec spec = doc.spec(overridesFor(args));
+  scene::SceneSpec spec = specFor(doc, args);
   // H.264 in yuv420p needs even sizes: round up and say so
   if (kind == OutputKind::Video && (spec.render.width % 2 || spec.render.height % 2)) {
     const int w = spec.render.width + spec.render.width % 2;
@@ -177,6 +233,7 @@ int runRender(const RenderArgs& args) {
     spec.render.width = w;
     spec.render.height = h;
   }
+  checkStillOptions(spec, args, kind);
   installStopHandlers();
   if (args.sweep) return renderSweep(doc, spec, args, kind);
   if (kind == OutputKind::Still) {

@@ -37,9 +37,9 @@ int runSimulate(const SimulateArgs& args) {
     return kOk;
   }
   if (args.csv.empty()) throw UsageError("simulate needs --csv PATH (or --metric)");
-  if (args.every < 0 || !std::isfinite(args.every)) throw UsageError("--every must be > 0");
-  const double every = args.every > 0 ? args.every : 0.1;
-  writeTables(spec, every, args.csv, args.vortices_csv, args.ejections_csv);
+  if (!(args.every > 0) || !std::isfinite(args.every))
+    throw UsageError("--every must be > 0 (seconds between rows)");
+  writeTables(spec, args.every, args.csv, args.vortices_csv, args.ejections_csv);
   return kOk;
 }
 

@@ -35,6 +35,15 @@ int runSweep(const SweepArgs& args) {
       });
   progress.finish();
 
+  // identical results at every value: the parameter does not act on this scene (e.g.
+  // platform.omega with drive = "free"); say so rather than hand back a flat table
+  bool flat = points.size() > 1;
+  for (size_t i = 1; i < points.size() && flat; ++i) flat = results[i] == results[0];
+  if (flat)
+    note(false, "warning: every value of " + sweep.parameter + " gives the same result: " +
+                    sweep.parameter + " has no effect on this scene as it is set up (check the keys "
+                    "it depends on, e.g. platform.omega needs a driven platform)");
+
   std::vector<std::string> header = {sweep.parameter};
   for (const std::string& c : metricColumns(base)) header.push_back(c);
   CsvWriter out(args.csv, header);

@@ -78,6 +78,14 @@ void readView(Section& top, SceneSpec& spec) {
   Section s = top.table("view");
   ViewSpec& v = spec.view;
   const std::string frame = s.choice("frame", "world", {"world", "platform", "body"});
+  // a frame the system's view does not implement is refused, not drawn as the world
+  const std::vector<std::string>& frames = system(spec).frames;
+  if (std::find(frames.begin(), frames.end(), frame) == frames.end()) {
+    std::string list;
+    for (const auto& f : frames) list += (list.empty() ? "" : ", ") + f;
+    s.fail("frame", "frame = \"" + frame + "\" in [view] is not drawn for " + spec.system +
+                        " scenes (their frames: " + list + ")");
+  }
   v.frame = frame == "platform" ? ViewFrame::Platform : frame == "body" ? ViewFrame::Body : ViewFrame::World;
   const std::string camera = s.choice("camera", "fit", {"fit", "follow", "fixed"});
   v.camera.mode = camera == "follow" ? CameraMode::Follow : camera == "fixed" ? CameraMode::Fixed : CameraMode::Fit;

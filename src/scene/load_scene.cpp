@@ -1,6 +1,7 @@
 // Scene files: parse with toml++, apply --set overrides, dispatch to the section readers.
 #include "scene/load_scene.h"
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -82,10 +83,23 @@ std::string applyOverride(toml::table& root, const std::string& option) {
   return dotted + "." + key;
 }
 
+// the source line `line` (from 1) of `text` with a caret under `column`, for syntax errors
+std::string sourceContext(const std::string& text, int line, int column) {
+  std::stringstream s(text);
+  std::string row;
+  for (int i = 0; i < line && std::getline(s, row); ++i) {
+  }
+  if (line < 1 || row.empty()) return "";
+  return "\n  " + row + "\n  " + std::string(column > 1 ? column - 1 : 0, ' ') + "^";
+}
+
 }  // namespace
 
 SceneDocument::SceneDocument(const std::string& path) : impl_(std::make_unique<Impl>()) {
   impl_->path = path;
+  // a directory opens as an empty stream on Linux: say what it is
+  if (std::filesystem::is_directory(path))
+    throw SceneError(path + ": is a directory, not a scene file (give a .toml file)");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw SceneError(path + ": cannot open scene file");
   std::stringstream text;
@@ -95,7 +109,9 @@ SceneDocument::SceneDocument(const std::string& path) : impl_(std::make_unique<I
   } catch (const toml::parse_error& e) {
     std::ostringstream s;
     s << path << ":" << e.source().begin.line << ":" << e.source().begin.column << ": "
-      << e.description();
+      << e.description()
+      << sourceContext(text.str(), static_cast<int>(e.source().begin.line),
+                       static_cast<int>(e.source().begin.column));
     throw SceneError(s.str());
   }
 }

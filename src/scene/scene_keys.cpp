@@ -65,8 +65,9 @@ const std::vector<KeyInfo>& sceneKeys() {
        "video per sweep value of `render --sweep`"},
       // [view]
       {"view", "frame", T::Choice, "world", "", "world, platform, body",
-       "frame of the picture and its trails (platform: beanie scenes; body: vortex scenes, "
-       "the frame moving with the cylinder)"},
+       "frame of the picture and its trails (platform: beanie scenes only, the frame moving with "
+       "the platform; body: vortex scenes only, the frame moving with the cylinder; "
+       "any other pairing is refused)"},
       {"view", "camera", T::Choice, "fit", "", "fit, follow, fixed",
        "fit: the whole run, fixed; follow: moves with the agents; fixed: center and span"},
       {"view", "center", T::Numbers, "[0, 0]", "m", "2 numbers", "centre of a fixed camera"},

@@ -14,6 +14,7 @@ std::deque<SystemSections> builtIn() {
   SystemSections beanie;
   beanie.name = "beanie";
   beanie.layers = {"platform", "trail", "ghosts", "beanie", "overlay"};
+  beanie.frames = {"world", "platform"};
   beanie.sweep_metrics = true;
   beanie.read = [](Section& top, SceneSpec& spec) {
     spec.model = sim::BeanieSystemSpec{};
@@ -22,6 +23,7 @@ std::deque<SystemSections> builtIn() {
   SystemSections vortex;
   vortex.name = "vortex";
   vortex.layers = {"flow", "streamlines", "trails", "vortices", "body", "path", "colorbar", "overlay"};
+  vortex.frames = {"world", "body"};
   vortex.default_panel = "snapshot";
   vortex.read = [](Section& top, SceneSpec& spec) {
     spec.model = sim::VortexSystemSpec{};

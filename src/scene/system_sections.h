@@ -17,6 +17,7 @@ class Section;
 struct SystemSections {
   std::string name;                       // [scene] system = name
   std::vector<std::string> layers;        // the [view] layers it draws
+  std::vector<std::string> frames = {"world"};  // the [view] frames its views implement
   std::string default_panel = "timeseries";  // a [[figure.panel]]'s kind when none is given
   bool sweep_metrics = false;             // [sweep] metrics are defined for it
   // reads the system's own sections from the top table into spec.model (throws SceneError)

@@ -222,8 +222,10 @@ std::vector<Section> Section::tables(const std::string& key) {
   std::vector<Section> out;
   if (!n) return out;
   auto a = n->as_array();
+  // named by its full path: a single-bracket [figure.panel] is told [[figure.panel]]
+  const std::string dotted = dotted_.empty() ? key : dotted_ + "." + key;
   if (!a || !a->is_array_of_tables())
-    fail(key, "'" + key + "' must be an array of tables ([[" + key + "]])");
+    fail(key, "'" + key + "' must be an array of tables ([[" + dotted + "]])");
   int i = 1;
   for (const toml::node& e : *a) {
     const std::string idx = std::to_string(i++);

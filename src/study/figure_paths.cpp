@@ -151,8 +151,12 @@ PanelPlot beaniePathsPanel(const PanelContext& ctx, const std::vector<PanelRun>&
     const int n = static_cast<int>(paths[r].size());
     for (int i = 0; i < n; ++i) {
       viz::PlotSeries& s = paths[r][i];
-      const std::string who = n > 1 ? "beanie " + std::to_string(i + 1) : "beanie";
-      s.label = runs[r].label.empty() ? (n > 1 ? who : "") : runs[r].label + (n > 1 ? ", " + who : "");
+      // a [[beanie]] label names the beanie, else its number does
+      const std::vector<std::string>& labels = runs[r].spec.view.labels;
+      const std::string named = i < static_cast<int>(labels.size()) ? labels[i] : "";
+      const std::string who = !named.empty() ? named : n > 1 ? "beanie " + std::to_string(i + 1) : "beanie";
+      const bool say_who = n > 1 || !named.empty();
+      s.label = runs[r].label.empty() ? (say_who ? who : "") : runs[r].label + (say_who ? ", " + who : "");
       s.color = viz::agentColor(ctx.spec.view, colour++);
       s.width_pt = 1.5f;
       out.add(s, s.label.empty() ? who : s.label);

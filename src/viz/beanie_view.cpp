@@ -236,9 +236,11 @@ void BeanieView::fillOverlay(Frame& f, const BeanieSample& s) const {
   o.lines.push_back("t = " + fixed(s.t, 2) + " s");
   const size_t n = std::min<size_t>(s.beanies.size(), 4);
   for (size_t i = 0; i < n; ++i) {
-    const std::string k = s.beanies.size() > 1 ? std::to_string(i + 1) : "";
-    o.lines.push_back("J_LT" + k + " = " + fixed(s.diag.J_LT[i], 4) + "   J_RW" + k + " = " +
-                      fixed(s.diag.J_RW[i], 4));
+    // a [[beanie]] label names its line ("lead: J_LT = ..."), else the beanie's number does
+    const std::string label = i < view_.labels.size() ? view_.labels[i] : "";
+    const std::string k = !label.empty() || s.beanies.size() == 1 ? "" : std::to_string(i + 1);
+    o.lines.push_back((label.empty() ? "" : label + ": ") + "J_LT" + k + " = " +
+                      fixed(s.diag.J_LT[i], 4) + "   J_RW" + k + " = " + fixed(s.diag.J_RW[i], 4));
   }
 }
 
