@@ -81,7 +81,7 @@ const std::vector<KeyInfo>& sceneKeys() {
       {"view", "ghosts", T::Integer, "0", "", "0 … 1000", "faint past poses"},
       {"view", "ghost_interval", T::Number, "1", "s", "> 0", "time between ghosts"},
       {"view", "overlay", T::Boolean, "true", "", "", "title, time and diagnostics box"},
-      {"view", "background", T::Color, "#ffffff", "", "", "\"#rrggbb\", \"#rrggbbaa\" or [r, g, b(, a)] in 0 … 1"},
+      {"view", "background", T::Color, "#ffffff", "", "", "a name (CSS/X11 \"red\", \"steelblue\"; matplotlib \"tab:blue\" … \"tab:cyan\"), \"#rrggbb\", \"#rrggbbaa\" or [r, g, b(, a)] in 0 … 1"},
       {"view", "platform", T::Color, "#edebe0", "", "", "colour of the platform (beanie scenes)"},
       {"view", "arrows_x", T::Integer, "40", "", "0 … 400", "flow arrows across (vortex scenes)"},
       {"view", "arrows_y", T::Integer, "0", "", "0 … 400", "flow arrows down; 0 = from the aspect"},

@@ -1,6 +1,7 @@
 // Validated reads from one TOML table, with positions and "did you mean" for unknown keys.
 #include "scene/toml_section.h"
 
+#include "scene/color_names.h"
 #include "scene/scene_keys.h"
 
 #include <algorithm>
@@ -38,7 +39,8 @@ int hexDigit(char c) {
 }  // namespace
 
 std::optional<Rgba> parseColor(const std::string& text) {
-  // #rrggbb or #rrggbbaa
+  // a name ("red", "tab:blue"), #rrggbb or #rrggbbaa
+  if (auto named = namedColor(text)) return named;
   if (text.size() != 7 && text.size() != 9) return std::nullopt;
   if (text[0] != '#') return std::nullopt;
   float c[4] = {0, 0, 0, 1};
@@ -200,13 +202,18 @@ Rgba Section::color(const std::string& key, Rgba fallback) {
   if (!n) return fallback;
   if (auto s = n->as_string()) {
     if (auto c = parseColor(s->get())) return *c;
+    // a near-miss name gets a "did you mean"
+    const std::string hint = s->get().empty() || s->get()[0] == '#' ? "" : suggestKey(s->get(), colorNames());
+    if (!hint.empty())
+      fail(key, "'" + key + "' in " + label_ + ": unknown colour name '" + s->get() +
+                    "' (did you mean '" + hint + "'?)");
   } else if (n->as_array()) {
     const std::vector<double> v = numbers(key, 3, 4);
     for (double x : v)
       if (x < 0 || x > 1) fail(key, "colour components of '" + key + "' must be in [0, 1]");
     return Rgba{float(v[0]), float(v[1]), float(v[2]), v.size() == 4 ? float(v[3]) : 1.0f};
   }
-  fail(key, "'" + key + "' in " + label_ + " must be a colour: \"#rrggbb\", \"#rrggbbaa\" or [r, g, b]");
+  fail(key, "'" + key + "' in " + label_ + " must be a colour: a name (\"red\", \"tab:blue\"), \"#rrggbb\", \"#rrggbbaa\" or [r, g, b]");
 }
 
 Section Section::table(const std::string& key) {

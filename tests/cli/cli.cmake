@@ -20,6 +20,7 @@ ambient_cli(sweep_animation sweep_animation.sh)
 ambient_cli(scene_keys_doc scene_keys_doc.sh)
 ambient_cli(misleading_messages misleading_messages.sh)
 ambient_cli(ignored_options ignored_options.sh)
+ambient_cli(colour_names colour_names.sh)
 # a signal during a long render: SIGNAL, how many in a row, output kind
 ambient_cli(sigint_mp4 interrupt.sh INT 1 mp4)
 ambient_cli(sigterm_mp4 interrupt.sh TERM 1 mp4)
