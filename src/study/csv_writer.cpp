@@ -16,14 +16,21 @@ std::string formatNumber(double x) {
 }
 
 CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& header)
-    : temp_((makeParentDirectories(path), path)), columns_(header.size()) {
-  file_ = std::fopen(temp_.path().c_str(), "w");
+    : columns_(header.size()) {
+  if (path == "-") {
+    file_ = stdout;
+    rowText(header);
+    return;
+  }
+  makeParentDirectories(path);
+  temp_ = std::make_unique<image::TempFile>(path);
+  file_ = std::fopen(temp_->path().c_str(), "w");
   if (!file_) throw UsageError("cannot write " + path + ": " + std::strerror(errno));
   rowText(header);
 }
 
 CsvWriter::~CsvWriter() {
-  if (file_) std::fclose(file_);
+  if (file_ && temp_) std::fclose(file_);
 }
 
 void CsvWriter::rowText(const std::vector<std::string>& cells) {
@@ -42,10 +49,15 @@ void CsvWriter::row(const std::vector<double>& values) {
 
 void CsvWriter::commit() {
   const bool ok = std::fflush(file_) == 0 && !std::ferror(file_);
+  if (!temp_) {  // standard output stays open
+    file_ = nullptr;
+    if (!ok) throw UsageError(std::string("writing standard output failed: ") + std::strerror(errno));
+    return;
+  }
   std::fclose(file_);
   file_ = nullptr;
-  if (!ok) throw UsageError("writing " + temp_.finalPath() + " failed: " + std::strerror(errno));
-  temp_.commit();
+  if (!ok) throw UsageError("writing " + temp_->finalPath() + " failed: " + std::strerror(errno));
+  temp_->commit();
 }
 
 }  // namespace ambient::study

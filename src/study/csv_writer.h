@@ -12,8 +12,8 @@ namespace ambient::study {
 
 class CsvWriter {
  public:
-  // Opens a temporary file beside `path` and writes the header row. Throws UsageError if the
-  // directory is not writable.
+  // Opens a temporary file beside `path` and writes the header row; path "-" is standard
+  // output, written directly. Throws UsageError if the directory is not writable.
   CsvWriter(const std::string& path, const std::vector<std::string>& header);
   ~CsvWriter();
   void row(const std::vector<double>& values);   // %.10g each
@@ -21,7 +21,7 @@ class CsvWriter {
   void commit();                                 // flush, close, rename into place
 
  private:
-  image::TempFile temp_;
+  std::unique_ptr<image::TempFile> temp_;  // null for standard output
   std::FILE* file_ = nullptr;
   size_t columns_;
 };

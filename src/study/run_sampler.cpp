@@ -19,6 +19,9 @@ class BeanieSampler : public RunSampler {
       for (const char* c : {"x", "y", "theta", "phi", "xi", "J_LT", "J_RW"})
         columns_.push_back(c + std::to_string(i));
     for (const char* c : {"J_X", "J_Y", "energy", "constraint_residual"}) columns_.push_back(c);
+    // world positions last, so that the platform-frame columns keep their places
+    for (int i = 1; i <= n_; ++i)
+      for (const char* c : {"xw", "yw"}) columns_.push_back(c + std::to_string(i));
   }
   const std::vector<std::string>& columns() const override { return columns_; }
   int agents() const override { return n_; }
@@ -38,6 +41,12 @@ class BeanieSampler : public RunSampler {
       for (double v : {b.x, b.y, b.theta, b.phi, xi, d.J_LT[i], d.J_RW[i]}) row.push_back(v);
     }
     for (double v : {d.J_X, d.J_Y, d.energy, d.constraint_residual}) row.push_back(v);
+    // world frame: the platform translates without turning, so world = platform + relative
+    for (int i = 0; i < n_; ++i) {
+      const sim::BeaniePose b = sys.beanie(y, i);
+      row.push_back(p.x() + b.x);
+      row.push_back(p.y() + b.y);
+    }
   }
 
  private:

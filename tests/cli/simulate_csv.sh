@@ -15,7 +15,7 @@ expect_eq() {
   if [ "$2" = "$3" ]; then pass "$1: $2"; else fail "$1: got '$2', expected '$3'"; fi
 }
 
-one="t,xp,yp,x1,y1,theta1,phi1,xi1,J_LT1,J_RW1,J_X,J_Y,energy,constraint_residual"
+one="t,xp,yp,x1,y1,theta1,phi1,xi1,J_LT1,J_RW1,J_X,J_Y,energy,constraint_residual,xw1,yw1"
 
 # --every 0.5 over 3 s: t = 0, 0.5, ..., 3
 run every 0 "$AMBIENT" simulate "$SCENE" --csv every.csv --every 0.5 --set simulate.t_end=3
@@ -54,10 +54,27 @@ two_header="t,xp,yp"
 for i in 1 2; do
   for c in x y theta phi xi J_LT J_RW; do two_header+=",$c$i"; done
 done
-two_header+=",J_X,J_Y,energy,constraint_residual"
+two_header+=",J_X,J_Y,energy,constraint_residual,xw1,yw1,xw2,yw2"
 expect_eq two-header "$(header_of two.csv)" "$two_header"
 expect_eq two-rows "$(rows_of two.csv)" 5
 expect_eq two-phi2 "$(sed -n 2p two.csv | cut -d, -f14)" 0.25
 expect_eq two-y2 "$(sed -n 2p two.csv | cut -d, -f12)" 2
+# world positions: xw{i} = xp + x{i}, yw{i} = yp + y{i} in every row (to the printed digits)
+world_ok() {  # FILE XP YP X Y XW YW (column numbers)
+  tail -n +2 "$1" | awk -F, -v xp="$2" -v yp="$3" -v x="$4" -v y="$5" -v xw="$6" -v yw="$7" '
+    { ex = $xp + $x - $xw; ey = $yp + $y - $yw; if (ex < 0) ex = -ex; if (ey < 0) ey = -ey
+      s = ($xw < 0 ? -$xw : $xw) + ($yw < 0 ? -$yw : $yw) + 1
+      if (ex > 1e-8 * s || ey > 1e-8 * s) bad = 1 }
+    END { exit bad }'
+}
+world_ok two.csv 2 3 4 5 22 23 && pass "two: xw1, yw1 = platform + relative" || fail "two: xw1/yw1 are not xp + x1, yp + y1"
+world_ok two.csv 2 3 11 12 24 25 && pass "two: xw2, yw2 = platform + relative" || fail "two: xw2/yw2 are not xp + x2, yp + y2"
+# the platform recoils (M = 2), so world and relative positions differ
+[ "$(tail -n 1 two.csv | cut -d, -f2)" != 0 ] && pass "two: the platform moved" || fail "two: xp stayed 0"
+
+# --csv - writes the same table to standard output, and no file named "-"
+run stdout 0 "$AMBIENT" simulate two.toml --csv - --every 0.25 --set beanie.2.phi=0.25
+if cmp -s stdout.out two.csv; then pass "stdout: same table as --csv two.csv"; else fail "stdout: differs from two.csv: $(head -c 300 stdout.out)"; fi
+absent stdout ./-
 no_temps all .
 finish
