@@ -18,7 +18,8 @@ function(ambient_test_folder folder label)
 endfunction()
 
 ambient_test_folder(unit unit ambient_viz ambient_scene ambient_sim ambient_image)
-ambient_test_folder(render render ambient_render ambient_viz ambient_image)
+ambient_test_folder(render render ambient_render ambient_vector ambient_viz ambient_image)
+ambient_test_folder(vector vector ambient_vector ambient_viz ambient_image)
 ambient_test_folder(video video ambient_output ambient_image PkgConfig::LIBAV)
 
 include(golden/golden.cmake)

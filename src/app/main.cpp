@@ -29,10 +29,11 @@ void addSceneArgs(CLI::App* cmd, SceneArgs& a) {
 }
 
 CLI::App* addRender(CLI::App& app, RenderArgs& a) {
-  auto* c = app.add_subcommand("render", "Render a scene to an MP4 video, a PNG still or a PNG sequence");
+  auto* c = app.add_subcommand("render", "Render a scene to an MP4 video, a PNG still, a PNG sequence or a PDF/SVG figure");
   addSceneArgs(c, a);
   c->add_option("-o,--output", a.output,
-                "out.mp4 (H.264 video), out.png (a still) or out/frames/ (PNG sequence)")
+                "out.mp4 (H.264 video), out.png (a still), out/frames/ (PNG sequence), or "
+                "out.pdf / out.svg (a [figure] as a vector figure)")
       ->required();
   c->add_option("--at", a.at, "Still: simulated time in s (default: [render] at, else t_end)");
   c->add_option("--width", a.width, "Width in px (videos are rounded up to even)");

@@ -24,11 +24,12 @@
 #include "output/png_sink.h"
 #include "render/renderer.h"
 #include "scene/load_scene.h"
+#include "vector/figure_writer.h"
 
 namespace ambient::app {
 namespace {
 
-enum class OutputKind { Still, Sequence, Video };
+enum class OutputKind { Still, Sequence, Video, Vector };
 
 OutputKind outputKind(const std::string& path) {
   auto ends = [&](const char* s) {
@@ -38,8 +39,9 @@ OutputKind outputKind(const std::string& path) {
   if (ends("/")) return OutputKind::Sequence;
   if (ends(".mp4")) return OutputKind::Video;
   if (ends(".png")) return OutputKind::Still;
+  if (vector::vectorFormatOf(path)) return OutputKind::Vector;
   throw UsageError("cannot tell what to write from '" + path +
-                   "': use a .mp4 video, a .png still, or a directory ending in '/'");
+                   "': use a .mp4 video, a .png still, a .pdf or .svg figure, or a directory ending in '/'");
 }
 
 const std::vector<std::string> kPresets = {"ultrafast", "superfast", "veryfast", "faster", "fast",
@@ -97,7 +99,12 @@ void renderFigure(const scene::SceneDocument& doc, scene::SceneSpec spec, const 
   else if (args.height) fig.dpi = *args.height / fig.height_in;
   std::vector<FigureRow> rows;
   const viz::Frame frame = buildFigure(doc, args.sets, spec, args.data.empty() ? nullptr : &rows);
-  writeStill(frame, spec.render.msaa, args.output);
+  if (vector::vectorFormatOf(args.output)) {
+    makeParentDirectories(args.output);
+    vector::writeVectorFigure(frame, fig.dpi, args.output);  // the same frame as paths and text
+  } else {
+    writeStill(frame, spec.render.msaa, args.output);
+  }
   if (!args.data.empty()) writeFigureData(args.data, rows);
 }
 
@@ -255,6 +262,17 @@ int runRender(const RenderArgs& args) {
     spec.render.height = h;
   }
   installStopHandlers();
+  if (kind == OutputKind::Vector) {
+    // a .pdf/.svg is a [figure] drawn as paths and text; the other pictures are raster only
+    if (!spec.figure.present)
+      throw UsageError(args.scene + " has no [figure] section: .pdf and .svg are for figures; "
+                       "render this scene to a .png still or a .mp4 video");
+    if (args.sweep || args.at || !args.frames.empty())
+      throw UsageError(std::string(args.sweep ? "--sweep" : args.at ? "--at" : "--frames") +
+                       " does not apply to a .pdf or .svg figure (use a .png or .mp4)");
+    renderFigure(doc, spec, args);
+    return kOk;
+  }
   if (args.sweep) return renderSweep(doc, spec, args, kind);
   if (kind == OutputKind::Still) {
     if (!args.frames.empty()) throw UsageError("--frames applies to videos and PNG sequences, not a .png still");

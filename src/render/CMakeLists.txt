@@ -10,16 +10,6 @@ add_custom_command(
   DEPENDS ${shader_files} ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
   COMMENT "Embedding shaders")
 
-# the text font, embedded the same way
-set(font_file ${PROJECT_SOURCE_DIR}/assets/fonts/DejaVuSans.ttf)
-set(font_table ${CMAKE_CURRENT_BINARY_DIR}/embedded_font.cpp)
-add_custom_command(
-  OUTPUT ${font_table}
-  COMMAND ${CMAKE_COMMAND} -DFONT=${font_file} -DOUTPUT=${font_table}
-          -P ${PROJECT_SOURCE_DIR}/cmake/embed_font.cmake
-  DEPENDS ${font_file} ${PROJECT_SOURCE_DIR}/cmake/embed_font.cmake
-  COMMENT "Embedding the font")
-
 # Dear ImGui's OpenGL 3 backend, built from the source file Debian's libimgui-dev ships;
 # GL entry points come from libOSMesa (GL_GLEXT_PROTOTYPES), not ImGui's own loader
 set(imgui_backend /usr/share/doc/libimgui-dev/examples/backends/imgui_impl_opengl3.cpp)
@@ -30,7 +20,7 @@ target_include_directories(ambient_imgui_gl3 PUBLIC /usr/include/imgui/backends)
 target_link_libraries(ambient_imgui_gl3 PUBLIC PkgConfig::IMGUI PkgConfig::OSMESA)
 
 ambient_layer(ambient_render)
-target_sources(ambient_render PRIVATE ${shader_table} ${font_table})
+target_sources(ambient_render PRIVATE ${shader_table})
 target_compile_definitions(ambient_render PRIVATE GL_GLEXT_PROTOTYPES)
 target_link_libraries(ambient_render PUBLIC ambient_viz ambient_image
-                      PRIVATE ambient_imgui_gl3 PkgConfig::OSMESA PkgConfig::IMGUI glm::glm)
+                      PRIVATE ambient_font ambient_imgui_gl3 PkgConfig::OSMESA PkgConfig::IMGUI glm::glm)

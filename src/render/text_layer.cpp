@@ -9,14 +9,14 @@
 #include <cmath>
 #include <string>
 
-#include "render/embedded_font.h"
+#include "font/embedded_font.h"
 #include "render/renderer.h"
 
 namespace ambient::render {
 namespace {
 
 // loaded sizes (px); a text is drawn with the nearest larger one, scaled down
-constexpr float kFontSizes[] = {13, 18, 24, 32, 44, 64};
+constexpr const auto& kFontSizes = font::kLoadedSizes;
 
 // Latin-1, Greek, punctuation (dashes, primes), arrows, the common math operators
 constexpr ImWchar kGlyphRanges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2010, 0x2044,
@@ -81,8 +81,8 @@ void TextLayer::load(float size_px) {
   cfg.OversampleH = 1;
   cfg.OversampleV = 1;
   cfg.FontDataOwnedByAtlas = false;  // the bytes live in the binary
-  ImFont* font = io.Fonts->AddFontFromMemoryTTF(const_cast<unsigned char*>(embeddedFontData()),
-                                                embeddedFontSize(), kFontSizes[i], &cfg, kGlyphRanges);
+  ImFont* font = io.Fonts->AddFontFromMemoryTTF(const_cast<unsigned char*>(font::embeddedFontData()),
+                                                font::embeddedFontSize(), kFontSizes[i], &cfg, kGlyphRanges);
   if (!font) {
     cfg.SizePixels = kFontSizes[i];
     font = io.Fonts->AddFontDefault(&cfg);
