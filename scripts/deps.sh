@@ -7,6 +7,8 @@ ambient_packages=(
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   libimgui-dev libpng-dev libtomlplusplus-dev libcli11-dev libgtest-dev
   fonts-dejavu-core ffmpeg
+  libcairo2-dev libfreetype-dev
+  poppler-utils libxml2-utils librsvg2-bin
 )
 
 ambient_install_deps() {

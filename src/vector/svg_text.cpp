@@ -42,7 +42,13 @@ std::string rgb(const viz::Color& c) {
 }
 
 std::string textElement(const TextPlacement& t, const TextLine& line) {
-  std::string e = "<text x=\"" + num(line.origin.x) + "\" y=\"" + num(line.origin.y) +
+  // every character at its place in the PNG, whatever the viewer's own advances and hinting
+  std::string xs = num(line.origin.x);
+  if (!line.char_x.empty()) {
+    xs.clear();
+    for (float dx : line.char_x) xs += (xs.empty() ? "" : " ") + num(line.origin.x + dx);
+  }
+  std::string e = "<text x=\"" + xs + "\" y=\"" + num(line.origin.y) +
                   "\" font-size=\"" + num(t.em_px) + "\" fill=\"" + rgb(t.color) + "\"";
   if (t.color.a < 1) e += " fill-opacity=\"" + num(std::clamp(t.color.a, 0.0f, 1.0f)) + "\"";
   if (t.vertical) e += " transform=\"rotate(-90 " + num(t.pivot.x) + " " + num(t.pivot.y) + ")\"";

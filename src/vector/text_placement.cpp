@@ -35,8 +35,10 @@ float emForLineHeight(float size_px, const FontFace& face) {
   return static_cast<float>(size_px * face.units_per_em / double(face.ascender - face.descender));
 }
 
-double advanceWidth(const std::string& line, float em_px, const FontFace& face) {
-  // an unhinted scaled font: advances are the font's, scaled linearly (as stb_truetype's)
+namespace {
+
+// an unhinted scaled font: advances are the font's, scaled linearly (as stb_truetype's)
+cairo_scaled_font_t* unhintedFont(float em_px, const FontFace& face) {
   cairo_matrix_t font_matrix, identity;
   cairo_matrix_init_scale(&font_matrix, em_px, em_px);
   cairo_matrix_init_identity(&identity);
@@ -44,11 +46,38 @@ double advanceWidth(const std::string& line, float em_px, const FontFace& face) 
   cairo_font_options_set_hint_style(options, CAIRO_HINT_STYLE_NONE);
   cairo_font_options_set_hint_metrics(options, CAIRO_HINT_METRICS_OFF);
   cairo_scaled_font_t* font = cairo_scaled_font_create(face.face, &font_matrix, &identity, options);
+  cairo_font_options_destroy(options);
+  return font;
+}
+
+size_t codePoints(const std::string& utf8) {
+  return static_cast<size_t>(std::count_if(utf8.begin(), utf8.end(),
+                                           [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }));
+}
+
+}  // namespace
+
+double advanceWidth(const std::string& line, float em_px, const FontFace& face) {
+  cairo_scaled_font_t* font = unhintedFont(em_px, face);
   cairo_text_extents_t ext{};
   cairo_scaled_font_text_extents(font, line.c_str(), &ext);
   cairo_scaled_font_destroy(font);
-  cairo_font_options_destroy(options);
   return ext.x_advance;
+}
+
+std::vector<float> characterStarts(const std::string& line, float em_px, const FontFace& face) {
+  // cairo's own text-to-glyph mapping (what cairo_show_text draws): one glyph a code point
+  cairo_scaled_font_t* font = unhintedFont(em_px, face);
+  cairo_glyph_t* glyphs = nullptr;
+  int count = 0;
+  const cairo_status_t status = cairo_scaled_font_text_to_glyphs(
+      font, 0, 0, line.c_str(), static_cast<int>(line.size()), &glyphs, &count, nullptr, nullptr, nullptr);
+  std::vector<float> starts;
+  if (status == CAIRO_STATUS_SUCCESS && static_cast<size_t>(count) == codePoints(line))
+    for (int i = 0; i < count; ++i) starts.push_back(static_cast<float>(glyphs[i].x));
+  cairo_glyph_free(glyphs);
+  cairo_scaled_font_destroy(font);
+  return starts;
 }
 
 TextPlacement placeText(const viz::Text& text, viz::Vec2 pos_px, const FontFace& face) {
@@ -69,8 +98,9 @@ TextPlacement placeText(const viz::Text& text, viz::Vec2 pos_px, const FontFace&
 
   const double baseline = baselineBelowTop(text.size_px, face);
   for (size_t i = 0; i < lines.size(); ++i)
-    p.lines.push_back({lines[i], {static_cast<float>(left),
-                                  static_cast<float>(top + i * text.size_px + baseline)}});
+    p.lines.push_back({lines[i],
+                       {static_cast<float>(left), static_cast<float>(top + i * text.size_px + baseline)},
+                       characterStarts(lines[i], p.em_px, face)});
   return p;
 }
 

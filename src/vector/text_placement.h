@@ -16,6 +16,7 @@ struct FontFace;
 struct TextLine {
   std::string text;     // UTF-8
   viz::Vec2 origin;     // px, top-left origin: the start of the baseline, before rotation
+  std::vector<float> char_x;  // px from origin.x: where each character (code point) starts
 };
 
 struct TextPlacement {
@@ -35,5 +36,9 @@ float emForLineHeight(float size_px, const FontFace& face);
 
 // px: advance width of a UTF-8 line at em size em_px, unhinted and without kerning
 double advanceWidth(const std::string& line, float em_px, const FontFace& face);
+
+// px: where each character of the line starts, from the line's start (one per code point;
+// empty if the font does not map them one to one)
+std::vector<float> characterStarts(const std::string& line, float em_px, const FontFace& face);
 
 }  // namespace ambient::vector

@@ -18,6 +18,15 @@ ambient_cli(render_outputs render_outputs.sh)
 ambient_cli(compare_images compare_images.sh)
 ambient_cli(sweep_animation sweep_animation.sh)
 ambient_cli(scene_keys_doc scene_keys_doc.sh)
+# vector figures: SCENE, the lowest PSNR (dB) of the pdftoppm raster against the PNG, labels
+ambient_cli(vector_fig3_5 vector_figure.sh fig3_5_frequency_response 28
+            "drive frequency ω" "mean forward speed ξ" "Frequency response")
+ambient_cli(vector_fig3_6 vector_figure.sh fig3_6_frequency_response_params 28
+            "drive frequency ω" "mean forward speed ξ" "B = 0.5, k = 2")
+ambient_cli(vector_fig4_3 vector_figure.sh fig4_3_mass_ratio 28 "M/m" "heading difference" "θ")
+ambient_cli(vector_fig5_7 vector_figure.sh fig5_7_pd_control 28
+            "position of the cylinder" "path with Kd = 6" "tuned, Kd = 6")
+ambient_cli(vector_errors vector_errors.sh)
 # a signal during a long render: SIGNAL, how many in a row, output kind
 ambient_cli(sigint_mp4 interrupt.sh INT 1 mp4)
 ambient_cli(sigterm_mp4 interrupt.sh TERM 1 mp4)
