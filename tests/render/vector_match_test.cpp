@@ -8,7 +8,7 @@
 
 #include "image/compare.h"
 #include "pixel_frames.h"
-#include "render/renderer.h"
+#include "render/offscreen_renderer.h"
 #include "vector/raster_frame.h"
 
 namespace ambient::render {
@@ -16,8 +16,8 @@ namespace {
 
 constexpr int kW = 320, kH = 200;
 
-Renderer& renderer() {
-  static Renderer r(RenderOptions{kW, kH, 0});
+OffscreenRenderer& renderer() {
+  static OffscreenRenderer r(RenderOptions{kW, kH, 0});
   return r;
 }
 
