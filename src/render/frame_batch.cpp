@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "render/simplify.h"
+#include "viz/simplify.h"
 #include "render/triangulate.h"
 
 namespace ambient::render {
@@ -188,7 +188,7 @@ void FrameBatch::addPolyline(const viz::Polyline& line, const PanelMap& map) {
   for (const viz::Vec2& p : line.points) scratch_.push_back(map.gl(p));
   kept_.clear();
   if (n > 2 && !line.closed && !per_vertex && line.dash_px <= 0) {
-    keepVisiblePoints(scratch_, 0.01f, kept_);
+    viz::keepVisiblePoints(scratch_, 0.01f, kept_);
   } else {
     for (size_t i = 0; i < n; ++i) kept_.push_back(static_cast<int>(i));
   }

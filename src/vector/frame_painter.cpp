@@ -8,6 +8,7 @@
 #include <variant>
 
 #include "vector/font_face.h"
+#include "viz/simplify.h"
 
 namespace ambient::vector {
 namespace {
@@ -74,9 +75,15 @@ void paintPolyline(cairo_t* cr, const viz::Polyline& line, const PixelMap& map) 
   if (line.colors.size() == n) {
     paintGradientLine(cr, pts, line);
   } else {
-    // one path, so a translucent line blends once where it meets itself
+    // one path, so a translucent line blends once where it meets itself; an open solid line
+    // keeps only the points that show (within 0.01 px, as the GL path): a trail sampled for
+    // the integrator shrinks from thousands of points to hundreds
+    std::vector<int> kept;
+    if (n > 2 && !line.closed && line.dash_px <= 0) viz::keepVisiblePoints(pts, 0.01f, kept);
+    else
+      for (size_t i = 0; i < n; ++i) kept.push_back(static_cast<int>(i));
     cairo_move_to(cr, pts[0].x, pts[0].y);
-    for (size_t i = 1; i < n; ++i) cairo_line_to(cr, pts[i].x, pts[i].y);
+    for (size_t k = 1; k < kept.size(); ++k) cairo_line_to(cr, pts[kept[k]].x, pts[kept[k]].y);
     if (n == 1) cairo_line_to(cr, pts[0].x, pts[0].y);  // a dot: the round cap of a point
     if (line.closed && n > 2) cairo_close_path(cr);
     setColor(cr, line.color);

@@ -31,7 +31,7 @@
 //     overlap.
 //  5. Culling inside render/: an open, one-colour (no per-point colours), solid Polyline of
 //     more than 2 points drops each point that lies within 0.01 px of the kept segment that
-//     replaces it (render/simplify.h); an arrow whose direction is zero in pixels, a Polygon
+//     replaces it (viz/simplify.h; the vector drawer does the same); an arrow whose direction is zero in pixels, a Polygon
 //     that does not triangulate and a Raster whose texels do not match width x height are
 //     not drawn. Nothing else is culled: items outside their panel cost their full price.
 //  6. Text. Text items of all panels are drawn after all geometry, panel by panel in item

@@ -1,12 +1,12 @@
 // Sleeve-fit simplification of strokes: see simplify.h.
-#include "render/simplify.h"
+#include "viz/simplify.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
 
-namespace ambient::render {
+namespace ambient::viz {
 namespace {
 
 // the run of points from one kept point: the directions (radians, relative to the first
@@ -61,4 +61,4 @@ void keepVisiblePoints(const std::vector<viz::Vec2>& points, float tolerance, st
   if (kept.back() != n - 1) kept.push_back(n - 1);
 }
 
-}  // namespace ambient::render
+}  // namespace ambient::viz

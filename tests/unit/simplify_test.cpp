@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "render/simplify.h"
+#include "viz/simplify.h"
 
-namespace ambient::render {
+namespace ambient::viz {
 namespace {
 
 // distance from p to the segment a-b (px)
@@ -89,4 +89,4 @@ TEST(Simplify, RepeatedAndTinyInputs) {
 }
 
 }  // namespace
-}  // namespace ambient::render
+}  // namespace ambient::viz

@@ -6,7 +6,7 @@
 
 #include "viz/frame.h"
 
-namespace ambient::render {
+namespace ambient::viz {
 
 // Indices of the points of the open polyline `points` (px) to keep: the first, the last, and
 // enough between that every dropped point lies within `tolerance` px of the kept segment
@@ -15,4 +15,4 @@ namespace ambient::render {
 // narrow until the next point falls outside them).
 void keepVisiblePoints(const std::vector<viz::Vec2>& points, float tolerance, std::vector<int>& kept);
 
-}  // namespace ambient::render
+}  // namespace ambient::viz
