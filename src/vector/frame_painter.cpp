@@ -215,13 +215,7 @@ void paintPanel(cairo_t* cr, const viz::Panel& panel, std::vector<TextPlacement>
 void paintText(cairo_t* cr, const TextPlacement& text) {
   if (text.lines.empty()) return;
   cairo_save(cr);
-  cairo_set_font_face(cr, embeddedFace().face);
-  cairo_set_font_size(cr, text.em_px);
-  cairo_font_options_t* options = cairo_font_options_create();
-  cairo_font_options_set_hint_style(options, CAIRO_HINT_STYLE_NONE);
-  cairo_font_options_set_hint_metrics(options, CAIRO_HINT_METRICS_OFF);
-  cairo_set_font_options(cr, options);
-  cairo_font_options_destroy(options);
+  setUnhintedFont(cr, text.em_px, embeddedFace());
   if (text.vertical) {
     cairo_translate(cr, text.pivot.x, text.pivot.y);
     cairo_rotate(cr, -M_PI / 2);

@@ -29,22 +29,19 @@ double baselineBelowTop(float size_px, const FontFace& face) {
   return std::floor(face.ascender * per_unit + 1) * size_px / loaded;
 }
 
-}  // namespace
-
-float emForLineHeight(float size_px, const FontFace& face) {
-  return static_cast<float>(size_px * face.units_per_em / double(face.ascender - face.descender));
+// unhinted outlines and advances: the font's, scaled linearly (as stb_truetype's)
+cairo_font_options_t* unhintedOptions() {
+  cairo_font_options_t* options = cairo_font_options_create();
+  cairo_font_options_set_hint_style(options, CAIRO_HINT_STYLE_NONE);
+  cairo_font_options_set_hint_metrics(options, CAIRO_HINT_METRICS_OFF);
+  return options;
 }
 
-namespace {
-
-// an unhinted scaled font: advances are the font's, scaled linearly (as stb_truetype's)
 cairo_scaled_font_t* unhintedFont(float em_px, const FontFace& face) {
   cairo_matrix_t font_matrix, identity;
   cairo_matrix_init_scale(&font_matrix, em_px, em_px);
   cairo_matrix_init_identity(&identity);
-  cairo_font_options_t* options = cairo_font_options_create();
-  cairo_font_options_set_hint_style(options, CAIRO_HINT_STYLE_NONE);
-  cairo_font_options_set_hint_metrics(options, CAIRO_HINT_METRICS_OFF);
+  cairo_font_options_t* options = unhintedOptions();
   cairo_scaled_font_t* font = cairo_scaled_font_create(face.face, &font_matrix, &identity, options);
   cairo_font_options_destroy(options);
   return font;
@@ -56,6 +53,18 @@ size_t codePoints(const std::string& utf8) {
 }
 
 }  // namespace
+
+float emForLineHeight(float size_px, const FontFace& face) {
+  return static_cast<float>(size_px * face.units_per_em / double(face.ascender - face.descender));
+}
+
+void setUnhintedFont(cairo_t* cr, float em_px, const FontFace& face) {
+  cairo_set_font_face(cr, face.face);
+  cairo_set_font_size(cr, em_px);
+  cairo_font_options_t* options = unhintedOptions();
+  cairo_set_font_options(cr, options);
+  cairo_font_options_destroy(options);
+}
 
 double advanceWidth(const std::string& line, float em_px, const FontFace& face) {
   cairo_scaled_font_t* font = unhintedFont(em_px, face);

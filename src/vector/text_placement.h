@@ -4,6 +4,8 @@
 // (ascent - descent of hhea), the box is the advance sum (no kerning) by size_px per line, its
 // top-left corner is floored to whole pixels, and the baseline sits the loaded size's rounded
 // ascent below the top. A vertical text is that box rotated 90° counter-clockwise about pos.
+#include <cairo.h>
+
 #include <string>
 #include <vector>
 
@@ -30,6 +32,9 @@ struct TextPlacement {
 // The placement of `text` whose anchor point is `pos_px` (image pixels, top-left origin).
 // Empty lines list for empty text or a size <= 0.
 TextPlacement placeText(const viz::Text& text, viz::Vec2 pos_px, const FontFace& face);
+
+// The face at em size em_px, unhinted (the advances the placement assumes), on `cr`.
+void setUnhintedFont(cairo_t* cr, float em_px, const FontFace& face);
 
 // the em size (px) whose ascent - descent is size_px, as stb_truetype scales
 float emForLineHeight(float size_px, const FontFace& face);
