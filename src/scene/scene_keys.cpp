@@ -38,7 +38,8 @@ const std::vector<KeyInfo>& sceneKeys() {
       // [scene]
       {"scene", "title", T::Text, "", "", "", "shown in the overlay and figure titles"},
       {"scene", "description", T::Text, "", "", "", "free text, not used"},
-      {"scene", "system", T::Choice, "beanie", "", "beanie, vortex", "the system simulated"},
+      // (the built-in systems; a registered one adds its name, scene/system_sections.h)
+      {"scene", "system", T::Choice, "beanie", "", "beanie, vortex", "the system simulated", kFreeLimits},
       // [simulate]
       {"simulate", "t_end", T::Number, "60", "s", "> 0", "simulated span [0, t_end]"},
       {"simulate", "rtol", T::Number, "1e-8", "", "> 0, < 1", "relative tolerance per component"},
