@@ -1,6 +1,7 @@
 // `ambient render`: scene -> frames -> PNG still, PNG sequence or MP4, through the study
 // layer's pipeline (study/pipeline.h), with a progress bar, signals and thread priorities.
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <exception>
 #include <functional>
@@ -213,16 +214,22 @@ void checkStillOptions(const scene::SceneSpec& spec, const RenderArgs& args, Out
       throw UsageError(at + ": after the scene's end, t_end = " + formatSeconds(spec.simulate.t_end) +
                        " s (simulate longer with --set simulate.t_end=" + formatSeconds(*args.at) + ")");
   }
-  const bool figure = kind == OutputKind::Still && spec.figure.present && !args.at && !args.sweep;
+  // a [figure] drawn to a .png, .pdf or .svg
+  const bool figure = (kind == OutputKind::Still || kind == OutputKind::Vector) && spec.figure.present &&
+                      !args.at && !args.sweep;
   if (!args.data.empty() && kind == OutputKind::Still && !args.sweep && !figure)
     throw UsageError("--data writes the data of a [figure]: " +
                      (spec.figure.present ? "without --at (which draws the system at one time)"
                                           : args.scene + " has no [figure] section (for the run's data use "
                                                          "ambient simulate --csv)"));
-  if (figure && args.width && args.height)
-    throw UsageError("a [figure] keeps the aspect of its width_in x height_in (" +
+  // both sizes are honoured when they keep the figure's aspect (to a pixel), else refused
+  if (figure && args.width && args.height &&
+      std::abs(*args.width - *args.height * spec.figure.width_in / spec.figure.height_in) > 1)
+    throw UsageError("--width " + std::to_string(*args.width) + " --height " + std::to_string(*args.height) +
+                     ": a [figure] keeps the aspect of its width_in x height_in (" +
                      formatSeconds(spec.figure.width_in) + " x " + formatSeconds(spec.figure.height_in) +
-                     " in): give --width or --height, not both (or set figure.width_in/height_in)");
+                     " in): give --width or --height alone, or both in that aspect (or set "
+                     "figure.width_in/height_in)");
 }
 
 }  // namespace

@@ -32,12 +32,17 @@ contains data-nofig data-nofig.err "--data writes the data of a [figure]: $SCENE
 absent data-nofig nofig.png
 absent data-nofig nofig.csv
 
-# --width and --height together on a figure, whose aspect is fixed
+# --width and --height together on a figure, whose aspect is fixed: refused unless they keep it
 run fig-size 2 "$AMBIENT" render labelled_fig.toml -o size.png --width 640 --height 360
-contains fig-size fig-size.err "a [figure] keeps the aspect of its width_in x height_in (3 x 2 in): give --width or --height, not both"
+contains fig-size fig-size.err "--width 640 --height 360: a [figure] keeps the aspect of its width_in x height_in (3 x 2 in): give --width or --height alone, or both in that aspect"
 absent fig-size size.png
+run fig-size-svg 2 "$AMBIENT" render labelled_fig.toml -o size.svg --width 640 --height 360
+contains fig-size-svg fig-size-svg.err "give --width or --height alone, or both in that aspect"
+absent fig-size-svg size.svg
 run fig-width 0 "$AMBIENT" render labelled_fig.toml -o width.png --width 300 -q
 [ "$(png_size width.png)" = "300x200" ] && pass "fig-width: 300x200" || fail "fig-width: $(png_size width.png), expected 300x200"
+run fig-both 0 "$AMBIENT" render labelled_fig.toml -o both.png --width 300 --height 200 -q
+[ "$(png_size both.png)" = "300x200" ] && pass "fig-both: 300x200" || fail "fig-both: $(png_size both.png), expected 300x200"
 
 # --at outside [0, t_end]
 run at-negative 2 "$AMBIENT" render "$SCENE" -o neg.png --at -1
