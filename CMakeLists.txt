@@ -30,6 +30,8 @@ add_subdirectory(src/image)
 add_subdirectory(src/viz)
 add_subdirectory(src/render)
 add_subdirectory(src/output)
+add_subdirectory(src/viewer)
+add_subdirectory(src/window)
 add_subdirectory(src/app)
 
 option(AMBIENT_BUILD_TESTS "Build the tests" ON)

@@ -7,6 +7,7 @@ ambient_packages=(
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   libimgui-dev libpng-dev libtomlplusplus-dev libcli11-dev libgtest-dev
   fonts-dejavu-core ffmpeg
+  libglfw3-dev xvfb xauth xdotool imagemagick
 )
 
 ambient_install_deps() {

@@ -23,3 +23,4 @@ ambient_test_folder(video video ambient_output ambient_image PkgConfig::LIBAV)
 
 include(golden/golden.cmake)
 include(cli/cli.cmake)
+ambient_test_folder(viewer viewer ambient_viewer)

@@ -24,6 +24,7 @@
 #include "output/yuv_convert.h"
 #include "render/render_bench.h"
 #include "render/renderer.h"
+#include "viewer/session_bench.h"
 #include "scene/load_scene.h"
 #include "sim/beanie_bench.h"
 #include "sim/beanie_system.h"
@@ -291,9 +292,28 @@ void benchVortex() {
               build / reps, draw / reps);
 }
 
+// the interactive session at 1280x720 with every panel open (viewer/session_bench.h)
+void benchView() {
+  const std::string scenes = std::string(AMBIENT_SOURCE_DIR) + "/scenes/";
+  struct Case {
+    const char *scene, *key, *a, *b;
+  };
+  for (const Case& c : {Case{"beanie_passive.toml", "beanie.1.phi", "1.0", "0.9"},
+                        Case{"fig5_4_impact_flow.toml", "neighbour.impact_angle", "0.0", "0.05"}}) {
+    for (double at : {0.0, 10.0}) {
+      const viewer::ViewBenchResult r =
+          viewer::benchmarkView(scenes + c.scene, 1280, 720, 300, c.key, c.a, c.b, 9, at);
+      std::printf("view: %-24s 1280x720, panels open: %5.1f frames/s (median %.1f ms); edit of %s at t = %g s "
+                  "to its first frame: median %.0f ms, max %.0f ms\n",
+                  c.scene, r.fps, r.frame_ms_median, c.key, at, r.edit_ms_median, r.edit_ms_max);
+    }
+  }
+}
+
 }  // namespace
 
 int runBench(const BenchArgs& a) {
+  if (a.what == "view") benchView();
   if (a.what == "all" || a.what == "render") benchRender(a);
   if (a.what == "all" || a.what == "still") benchStill(a);
   if (a.what == "all" || a.what == "sweep") benchSweep();

@@ -41,6 +41,14 @@ struct SweepArgs : SceneArgs {
 };
 int runSweep(const SweepArgs& args);
 
+struct ViewArgs : SceneArgs {
+  int width = 1280, height = 720;  // window size, screen coordinates
+  bool paused = false;             // start paused
+  double exit_after = 0;           // s of wall time, then close (tests)
+  std::string screenshot;          // PNG of the last image shown, written on exit
+};
+int runView(const ViewArgs& args);
+
 struct CompareArgs {
   std::string expected, actual, diff;
   int max_abs = 2;

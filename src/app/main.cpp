@@ -11,6 +11,7 @@
 #include "output/sink.h"
 #include "render/renderer.h"
 #include "scene/scene_error.h"
+#include "viewer/panels.h"
 
 using namespace ambient;
 using namespace ambient::app;
@@ -67,6 +68,19 @@ CLI::App* addSweep(CLI::App& app, SweepArgs& a) {
   return c;
 }
 
+CLI::App* addView(CLI::App& app, ViewArgs& a) {
+  auto* c = app.add_subcommand("view", "Open a scene in an interactive window: play, scrub, edit, export");
+  addSceneArgs(c, a);
+  c->add_option("--width", a.width, "Window width (default 1280)")->check(CLI::Range(64, 16384));
+  c->add_option("--height", a.height, "Window height (default 720)")->check(CLI::Range(64, 16384));
+  c->add_flag("--paused", a.paused, "Start paused");
+  c->add_option("--exit-after", a.exit_after, "Close after this many seconds (for scripts and tests)")
+      ->check(CLI::NonNegativeNumber);
+  c->add_option("--screenshot", a.screenshot, "On exit, write the last image the window showed (PNG)");
+  c->footer("Keys and mouse:\n" + viewer::controlsHelp());
+  return c;
+}
+
 CLI::App* addCompare(CLI::App& app, CompareArgs& a) {
   auto* c = app.add_subcommand("compare", "Compare two PNGs; exit 0 if they match within tolerance, 1 if not");
   c->add_option("expected", a.expected, "Reference PNG")->required();
@@ -79,8 +93,8 @@ CLI::App* addCompare(CLI::App& app, CompareArgs& a) {
 
 CLI::App* addBench(CLI::App& app, BenchArgs& a) {
   auto* c = app.add_subcommand("bench", "Benchmarks: print timings (never part of the tests)");
-  c->add_option("what", a.what, "all | render | still | sweep | vortex")
-      ->check(CLI::IsMember({"all", "render", "still", "sweep", "vortex"}));
+  c->add_option("what", a.what, "all | render | still | sweep | vortex | view (view: not part of all)")
+      ->check(CLI::IsMember({"all", "render", "still", "sweep", "vortex", "view"}));
   c->add_option("--frames", a.frames, "Frames of the render benchmark (default 300)");
   c->add_option("--repeat", a.repeat, "Runs of the end-to-end and x264-alone timings; the best of each is kept, and each pair's ratio reported (default 3)")
       ->check(CLI::Range(1, 100));
@@ -108,10 +122,12 @@ int main(int argc, char** argv) {
   SimulateArgs simulate;
   SweepArgs sweep;
   CompareArgs compare;
+  ViewArgs view;
   BenchArgs bench;
   auto* c_render = addRender(app, render);
   auto* c_simulate = addSimulate(app, simulate);
   auto* c_sweep = addSweep(app, sweep);
+  auto* c_view = addView(app, view);
   auto* c_compare = addCompare(app, compare);
   auto* c_bench = addBench(app, bench);
 
@@ -126,6 +142,7 @@ int main(int argc, char** argv) {
     if (c_render->parsed()) return runRender(render);
     if (c_simulate->parsed()) return runSimulate(simulate);
     if (c_sweep->parsed()) return runSweep(sweep);
+    if (c_view->parsed()) return runView(view);
     if (c_compare->parsed()) return runCompare(compare);
     if (c_bench->parsed()) return runBench(bench);
   } catch (const scene::SceneError& e) {

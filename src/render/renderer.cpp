@@ -10,6 +10,7 @@
 #include "render/gl_wrap.h"
 #include "render/shader_sources.h"
 #include "render/text_layer.h"
+#include "render/ui_layer.h"
 
 namespace ambient::render {
 namespace {
@@ -59,6 +60,7 @@ struct Renderer::Impl {
   TextLayer text;
   FrameBatch batch;
   AxisLineRaster background;  // the clear colour and the CPU strokes, as runs of rows
+  std::unique_ptr<UiLayer> ui;  // a session's panels (attachUi), drawn over the frame
   double draw_ms = 0, readback_ms = 0;
 
   explicit Impl(const RenderOptions& o)
@@ -150,7 +152,12 @@ void Renderer::Impl::run(const Command& c) {
 }
 
 Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>(options)) {}
-Renderer::~Renderer() = default;
+
+Renderer::~Renderer() {
+  // the panels' backend deletes its GL objects, so its context must be current
+  if (impl_->ui) impl_->context.makeCurrent();
+  impl_->ui.reset();
+}
 
 void Renderer::submit(const viz::Frame& frame) {
   Impl& m = *impl_;
@@ -190,6 +197,24 @@ void Renderer::drawInBands(const viz::Frame& frame, int band_rows, const BandCon
   // counts as read back too
   const auto t1 = Clock::now();
   impl_->context.readPixelBands(band_rows, consume);
+  impl_->readback_ms = msSince(t1);
+}
+
+void Renderer::attachUi(ImGuiContext* ui) {
+  impl_->context.makeCurrent();
+  impl_->ui.reset();
+  impl_->ui = std::make_unique<UiLayer>(ui);
+}
+
+void Renderer::drawWithUi(const viz::Frame& frame, image::Image& out) {
+  if (!impl_->ui) throw RenderError("render: drawWithUi before attachUi");
+  submit(frame);
+  // the panels over everything the frame drew, on the same framebuffer
+  gl::setDefaultState();
+  impl_->ui->draw();
+  if (out.width != frame.width || out.height != frame.height) out = image::Image(frame.width, frame.height);
+  const auto t1 = Clock::now();
+  impl_->context.readPixels(out.rgba.data());
   impl_->readback_ms = msSince(t1);
 }
 

@@ -9,6 +9,8 @@
 #include "image/image.h"
 #include "viz/frame.h"
 
+struct ImGuiContext;
+
 namespace ambient::render {
 
 class RenderError : public std::runtime_error {
@@ -36,6 +38,14 @@ class Renderer {
   // Draws `frame` (its width/height must equal the options') and reads it back, top row first.
   void draw(const viz::Frame& frame, image::Image& out);
   image::Image draw(const viz::Frame& frame);
+
+  // Panels of an interactive session over the frame. attachUi sets up ImGui's OpenGL 3 backend
+  // in `ui` (a context whose fonts are added; its font texture is created now, so build its
+  // frames after this call); the backend is shut down with the renderer or the next attachUi.
+  // drawWithUi draws `frame`, then the draw data of the attached context's last
+  // ImGui::Render(), and reads back. ImGui's current context is restored. Throws RenderError.
+  void attachUi(ImGuiContext* ui);
+  void drawWithUi(const viz::Frame& frame, image::Image& out);
 
   // Draws `frame` and hands the picture over in bands of `band_rows` rows, top band first:
   // consume(rgba, y0, rows) gets rows [y0, y0 + rows) of the image, top-down, valid only during

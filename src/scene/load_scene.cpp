@@ -120,6 +120,15 @@ SceneSpec SceneDocument::spec(const std::vector<std::string>& overrides) const {
   return spec;
 }
 
+std::string SceneDocument::text(const std::vector<std::string>& overrides) const {
+  spec(overrides);
+  toml::table root = impl_->root;
+  for (const std::string& o : overrides) applyOverride(root, o);
+  std::ostringstream out;
+  out << root << "\n";
+  return out.str();
+}
+
 SceneSpec loadScene(const std::string& path, const std::vector<std::string>& overrides) {
   return SceneDocument(path).spec(overrides);
 }

@@ -22,6 +22,10 @@ class SceneDocument {
   // the --set option of the bad value.
   SceneSpec spec(const std::vector<std::string>& overrides = {}) const;
 
+  // The document with `overrides` applied, as TOML text (comments are not kept). Validates
+  // like spec(), so the text it returns loads. Throws SceneError.
+  std::string text(const std::vector<std::string>& overrides = {}) const;
+
   const std::string& path() const;
 
  private:

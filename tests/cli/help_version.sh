@@ -12,7 +12,7 @@ else
 fi
 
 run help 0 "$AMBIENT" --help
-for sub in render simulate sweep compare bench; do
+for sub in render simulate sweep view compare bench; do
   contains help help.out "$sub"
 done
 
@@ -26,6 +26,7 @@ check_help() {
 check_help render --output --at --width --height --fps --frames --crf --preset --set
 check_help simulate --csv --every --set
 check_help sweep --csv --jobs --set
+check_help view --set --paused --exit-after --screenshot Space F1 Tab wheel
 check_help compare --diff --max-abs --max-fraction
 check_help bench --frames --width --scene
 

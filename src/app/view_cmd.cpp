@@ -1,0 +1,43 @@
+// `ambient view`: the interactive session in a desktop window.
+#include <cstdlib>
+#include <cstdio>
+
+#include "app/commands.h"
+#include "app/errors.h"
+#include "window/view_window.h"
+
+namespace ambient::app {
+namespace {
+
+int noDisplay(const std::string& why) {
+  std::fprintf(stderr,
+               "ambient: view needs a display (%s).\n"
+               "  Without one, render the scene instead: ambient render SCENE -o out.mp4 (or out.png --at T);\n"
+               "  a browser front-end for headless machines (ambient serve) is coming.\n",
+               why.c_str());
+  return kBadInput;
+}
+
+}  // namespace
+
+int runView(const ViewArgs& args) {
+  const char* display = std::getenv("DISPLAY");
+  const char* wayland = std::getenv("WAYLAND_DISPLAY");
+  if ((!display || !*display) && (!wayland || !*wayland)) return noDisplay("DISPLAY is not set");
+  viewer::SessionOptions s;
+  s.scene = args.scene;
+  s.sets = args.sets;
+  s.width = args.width;
+  s.height = args.height;
+  s.playing = !args.paused;
+  window::WindowOptions w;
+  w.exit_after = args.exit_after;
+  w.screenshot = args.screenshot;
+  try {
+    return window::runWindow(s, w);
+  } catch (const window::NoDisplayError& e) {
+    return noDisplay(e.what());
+  }
+}
+
+}  // namespace ambient::app

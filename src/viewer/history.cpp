@@ -1,0 +1,62 @@
+// The shared history of the current run.
+#include "viewer/history.h"
+
+#include <chrono>
+
+namespace ambient::viewer {
+
+void History::reset(long generation) {
+  std::lock_guard lock(mutex_);
+  samples_.clear();
+  rows_.clear();
+  extents_ = RunExtents();
+  status_ = HistoryStatus();
+  status_.generation = generation;
+  changed_.notify_all();
+}
+
+bool History::append(long generation, Sample sample) {
+  // the diagnostics row is computed outside the lock
+  std::vector<double> row;
+  diagnosticRow(sample, row);
+  std::lock_guard lock(mutex_);
+  if (generation != status_.generation || status_.complete) return false;
+  status_.simulated_t = sampleTime(sample);
+  extents_.add(sample);
+  samples_.push_back(std::move(sample));
+  rows_.push_back(std::move(row));
+  status_.samples = static_cast<long>(samples_.size());
+  changed_.notify_all();
+  return true;
+}
+
+void History::finish(long generation, const std::string& error) {
+  std::lock_guard lock(mutex_);
+  if (generation != status_.generation) return;
+  status_.complete = true;
+  status_.error = error;
+  changed_.notify_all();
+}
+
+HistoryStatus History::status() const {
+  std::lock_guard lock(mutex_);
+  return status_;
+}
+
+bool History::waitForSample(long generation, long index, double timeout_s) const {
+  std::unique_lock lock(mutex_);
+  changed_.wait_for(lock, std::chrono::duration<double>(timeout_s), [&] {
+    return status_.generation != generation || status_.samples > index || status_.complete;
+  });
+  return status_.generation == generation && status_.samples > index;
+}
+
+bool History::waitForComplete(long generation, double timeout_s) const {
+  std::unique_lock lock(mutex_);
+  changed_.wait_for(lock, std::chrono::duration<double>(timeout_s), [&] {
+    return status_.generation != generation || status_.complete;
+  });
+  return status_.generation == generation && status_.complete;
+}
+
+}  // namespace ambient::viewer

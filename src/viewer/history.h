@@ -1,0 +1,61 @@
+#pragma once
+// History: every sample of the current run, in time order, shared between the simulation
+// thread (which appends) and the UI (which reads under the same short lock). An edit starts a
+// new generation; appends of an older generation are refused, so stale results never show.
+#include <condition_variable>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "viewer/scene_adapter.h"
+
+namespace ambient::viewer {
+
+struct HistoryStatus {
+  long generation = 0;
+  long samples = 0;         // samples held
+  bool complete = false;    // the run reached t_end (or failed)
+  std::string error;        // why the run stopped early ("" = it did not)
+  double simulated_t = 0;   // s, time of the last sample
+};
+
+// What a reader sees under the lock.
+struct HistoryData {
+  const std::vector<Sample>& samples;
+  const std::vector<std::vector<double>>& rows;  // diagnosticRow of each sample
+  const RunExtents& extents;                     // of the samples so far
+  const HistoryStatus& status;
+};
+
+class History {
+ public:
+  // Empties the history for `generation` (newer than any before).
+  void reset(long generation);
+  // Appends a sample of `generation`; false (and nothing stored) when that generation is stale.
+  bool append(long generation, Sample sample);
+  // Marks `generation` complete, with `error` when it stopped early.
+  void finish(long generation, const std::string& error);
+
+  HistoryStatus status() const;
+  // Calls read(const HistoryData&) under the lock; keep it short (the simulation waits).
+  template <class Read>
+  void read(Read&& read) const {
+    std::lock_guard lock(mutex_);
+    read(HistoryData{samples_, rows_, extents_, status_});
+  }
+  // Blocks until `generation` holds more than `index` samples or is complete, at most
+  // `timeout_s` seconds; true when the sample is there (tests and benchmarks).
+  bool waitForSample(long generation, long index, double timeout_s) const;
+  // Blocks until `generation` is complete, at most `timeout_s` seconds.
+  bool waitForComplete(long generation, double timeout_s) const;
+
+ private:
+  mutable std::mutex mutex_;
+  mutable std::condition_variable changed_;
+  std::vector<Sample> samples_;
+  std::vector<std::vector<double>> rows_;
+  RunExtents extents_;
+  HistoryStatus status_;
+};
+
+}  // namespace ambient::viewer

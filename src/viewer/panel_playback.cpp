@@ -1,0 +1,94 @@
+// Playback: play/pause, steps, speed, loop, the timeline; and the export buttons.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "viewer/panel_layout.h"
+#include "viewer/panels.h"
+
+namespace ambient::viewer {
+namespace {
+
+void transport(Session& session, Playback& pb) {
+  if (ImGui::Button(pb.playing() ? "Pause" : "Play")) pb.toggle();
+  noteItem(session, "play");
+  ImGui::SameLine();
+  if (ImGui::Button("|<")) pb.restart();
+  ImGui::SameLine();
+  if (ImGui::Button("<")) pb.step(-1);
+  ImGui::SameLine();
+  if (ImGui::Button(">")) pb.step(1);
+  ImGui::SameLine();
+  bool loop = pb.loop();
+  if (ImGui::Checkbox("loop", &loop)) pb.setLoop(loop);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 10);
+  float speed = static_cast<float>(pb.speed());
+  if (ImGui::SliderFloat("speed", &speed, 0.1f, 10.0f, "%.2fx", ImGuiSliderFlags_Logarithmic)) pb.setSpeed(speed);
+  noteItem(session, "speed");
+}
+
+void timeline(Session& session, Playback& pb) {
+  // scrubbing seeks; the history makes going back instant
+  const HistoryStatus st = session.status();
+  float t = static_cast<float>(pb.time());
+  ImGui::SetNextItemWidth(-1);
+  if (ImGui::SliderFloat("##timeline", &t, 0.0f, static_cast<float>(pb.timeline().t_end), "t = %.3f s")) pb.seek(t);
+  noteItem(session, "timeline");
+  const double rtf = pb.playing() ? pb.speed() * pb.pace() : 0;
+  ImGui::Text("t = %.3f s   frame %d / %d   %.2fx real time   simulated to %.2f s%s", pb.time(), pb.frameIndex(),
+              pb.timeline().frames - 1, rtf, st.simulated_t, st.complete ? "" : " (running)");
+  if (!st.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", st.error.c_str());
+}
+
+void exportRow(Session& session) {
+  // files next to the working directory, named by the stem field
+  static char stem[256] = "ambient_view";
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 10);
+  ImGui::InputText("##stem", stem, sizeof stem);
+  ImGui::SameLine();
+  try {
+    if (ImGui::Button("Save PNG")) {
+      session.savePng(std::string(stem) + ".png");
+      session.setMessage("wrote " + std::string(stem) + ".png");
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Save as scene")) {
+      session.saveScene(std::string(stem) + ".toml");
+      session.setMessage("wrote " + std::string(stem) + ".toml");
+    }
+  } catch (const std::exception& e) {
+    session.setMessage(e.what());
+  }
+  ImGui::SameLine();
+  const VideoProgress v = session.video().progress();
+  if (v.running) {
+    if (ImGui::Button("Cancel MP4")) session.video().cancel();
+    ImGui::SameLine();
+    ImGui::ProgressBar(v.total > 0 ? float(v.done) / float(v.total) : 0.0f, ImVec2(ImGui::GetFontSize() * 8, 0));
+  } else if (ImGui::Button("Render MP4")) {
+    session.startVideo(std::string(stem) + ".mp4");
+  }
+  const std::string msg = v.result.empty() ? session.message() : v.result;
+  if (!msg.empty()) {
+    ImGui::SameLine();
+    ImGui::TextUnformatted(msg.c_str());
+  }
+}
+
+}  // namespace
+
+void drawPlaybackPanel(Session& session) {
+  const float s = ImGui::GetFontSize() / 15;
+  const float w = ImGui::GetIO().DisplaySize.x - 650 * s;
+  placeWindow(session, 320 * s, -10 * s, std::max(w, 400 * s), 128 * s);
+  if (ImGui::Begin("Playback")) {
+    Playback& pb = session.playback();
+    transport(session, pb);
+    timeline(session, pb);
+    exportRow(session);
+  }
+  ImGui::End();
+}
+
+}  // namespace ambient::viewer

@@ -1,0 +1,80 @@
+// Panel placement, the panel dispatcher, Help and the controls list.
+#include "viewer/panels.h"
+
+#include <sstream>
+
+#include "viewer/panel_layout.h"
+
+namespace ambient::viewer {
+namespace {
+
+struct Control {
+  const char* keys;
+  const char* what;
+};
+
+constexpr Control kControls[] = {
+    {"Space", "play / pause"},
+    {"Right / Left", "step one frame forward / back"},
+    {"R, Home / End", "restart / go to the end"},
+    {"L", "loop on / off"},
+    {"F", "fit the camera to the whole run"},
+    {"drag (left button)", "pan the picture"},
+    {"wheel", "zoom about the cursor"},
+    {"Tab", "hide / show all panels"},
+    {"H, F1", "this help"},
+    {"Esc", "quit"},
+    {"Ctrl+click a field", "type a value (Enter applies it)"},
+};
+
+}  // namespace
+
+void placeWindow(const Session& session, float x, float y, float w, float h) {
+  const ImVec2 d = ImGui::GetIO().DisplaySize;
+  const ImGuiCond when = session.relayout() ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
+  ImGui::SetNextWindowPos(ImVec2(x < 0 ? d.x + x - w : x, y < 0 ? d.y + y - h : y), when);
+  ImGui::SetNextWindowSize(ImVec2(w, h), when);
+}
+
+void noteItem(Session& session, const std::string& key) {
+  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  session.noteWidget(key, {a.x, a.y, b.x - a.x, b.y - a.y});
+}
+
+std::string controlsHelp() {
+  std::ostringstream s;
+  for (const Control& c : kControls) s << "  " << c.keys << std::string(22 - std::string(c.keys).size(), ' ') << c.what << "\n";
+  return s.str();
+}
+
+void drawHelpPanel(Session& session) {
+  PanelsShown& shown = session.panels();
+  if (!shown.help) return;
+  const ImVec2 d = ImGui::GetIO().DisplaySize;
+  const float s = ImGui::GetFontSize() / 15;
+  ImGui::SetNextWindowPos(ImVec2(d.x * 0.5f, d.y * 0.4f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+  ImGui::SetNextWindowSize(ImVec2(440 * s, 0));
+  if (ImGui::Begin("Help", &shown.help, ImGuiWindowFlags_NoCollapse)) {
+    if (ImGui::BeginTable("keys", 2)) {
+      for (const Control& c : kControls) {
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(c.keys);
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(c.what);
+      }
+      ImGui::EndTable();
+    }
+  }
+  ImGui::End();
+}
+
+void drawPanels(Session& session) {
+  const PanelsShown& shown = session.panels();
+  if (shown.playback) drawPlaybackPanel(session);
+  if (shown.scene) drawScenePanel(session);
+  if (shown.view) drawViewPanel(session);
+  if (shown.diagnostics) drawDiagnosticsPanel(session);
+  drawHelpPanel(session);
+}
+
+}  // namespace ambient::viewer

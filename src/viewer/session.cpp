@@ -1,0 +1,310 @@
+// The session: scene and edits, simulation thread, playhead, camera, panels, rendering.
+#include "viewer/session.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+
+#include "image/png.h"
+#include "render/renderer.h"
+#include "viewer/imgui_lock.h"
+#include "viewer/panels.h"
+#include "viewer/ui_context.h"
+
+namespace ambient::viewer {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double videoSeconds(const scene::SceneSpec& s) {
+  return s.render.duration > 0 ? s.render.duration : s.simulate.t_end;
+}
+
+}  // namespace
+
+Session::Session(const SessionOptions& o)
+    : doc_(o.scene), scene_path_(o.scene), edits_(o.sets), width_(o.width), height_(o.height),
+      ui_scale_(o.ui_scale) {
+  std::lock_guard lock(imguiLock());
+  spec_ = doc_.spec(edits_.overrides());
+  worker_ = std::make_unique<SimWorker>(history_);
+  ui_ = std::make_unique<UiContext>(ui_scale_);
+  applySpec(spec_, true);
+  playback_->setPlaying(o.playing);
+}
+
+Session::~Session() {
+  // the renderers and the ImGui context go under the lock (the export thread may be drawing)
+  video_.cancel();
+  std::lock_guard lock(imguiLock());
+  still_renderer_.reset();
+  renderer_.reset();
+  ui_.reset();
+}
+
+void Session::applySpec(scene::SceneSpec spec, bool restart_simulation) {
+  spec_ = std::move(spec);
+  // a new timeline keeps the playhead where it was (clamped), speed and loop too
+  const Playback old = playback_ ? *playback_ : Playback(Timeline::of(spec_), videoSeconds(spec_));
+  playback_ = std::make_unique<Playback>(Timeline::of(spec_), videoSeconds(spec_));
+  playback_->setPlaying(old.playing());
+  playback_->setSpeed(old.speed());
+  playback_->setLoop(old.loop());
+  playback_->seek(old.time());
+  picture_.reset();
+  still_picture_.reset();
+  columns_ = diagnosticColumns(spec_);
+  // the plotted column: the first beanie's forward speed, or the body's speed, by default
+  if (plot_column_ <= 0 || plot_column_ >= static_cast<int>(columns_.size())) {
+    const auto it = std::find_if(columns_.begin(), columns_.end(), [](const std::string& c) { return c == "xi1" || c == "u"; });
+    plot_column_ = it == columns_.end() ? 1 : static_cast<int>(it - columns_.begin());
+  }
+  if (restart_simulation) worker_->start(spec_, ++generation_);
+}
+
+std::optional<std::string> Session::edit(const std::string& key, const std::string& value) {
+  // the validator decides; a refusal leaves the scene as it was
+  scene::SceneSpec candidate;
+  try {
+    candidate = doc_.spec(edits_.with(key, value));
+  } catch (const scene::SceneError& e) {
+    refusals_[key] = e.what();
+    return std::string(e.what());
+  }
+  refusals_.erase(key);
+  edits_.set(key, value);
+  applySpec(std::move(candidate), Edits::affectsSimulation(key));
+  return std::nullopt;
+}
+
+std::optional<std::string> Session::unedit(const std::string& key) {
+  if (!edits_.has(key)) return std::nullopt;
+  scene::SceneSpec candidate;
+  try {
+    candidate = doc_.spec(edits_.without(key));
+  } catch (const scene::SceneError& e) {
+    return std::string(e.what());
+  }
+  edits_.erase(key);
+  applySpec(std::move(candidate), Edits::affectsSimulation(key));
+  return std::nullopt;
+}
+
+bool Session::waitForSimulation(double timeout_s) const { return history_.waitForComplete(generation_, timeout_s); }
+
+bool Session::waitForPlayhead(double timeout_s) const {
+  const long k = static_cast<long>(std::floor(playback_->time() / playback_->timeline().sampleInterval() + 1e-6));
+  return history_.waitForSample(generation_, k, timeout_s);
+}
+
+void Session::tick(double wall_s) {
+  pending_wall_s_ += wall_s;
+  playback_->advance(wall_s, history_.status().samples);
+}
+
+// --- input
+
+void Session::handle(const InputEvent& event) {
+  if (const auto* r = std::get_if<Resize>(&event)) {
+    width_ = std::max(16, r->width);
+    height_ = std::max(16, r->height);
+    ui_scale_ = r->ui_scale > 0 ? r->ui_scale : 1;
+    return;
+  }
+  // panels first; what they do not take goes to the camera and the shortcuts
+  std::lock_guard lock(imguiLock());
+  ui_->handle(event);
+  if (const auto* k = std::get_if<KeyEvent>(&event)) {
+    if (k->down && !ui_->wantsKeyboard()) shortcut(k->key);
+    return;
+  }
+  mouseOnScene(event);
+}
+
+void Session::shortcut(Key key) {
+  switch (key) {
+    case Key::Space: playback_->toggle(); break;
+    case Key::Right: playback_->step(1); break;
+    case Key::Left: playback_->step(-1); break;
+    case Key::Home:
+    case Key::R: playback_->restart(); break;
+    case Key::End: playback_->seek(playback_->timeline().t_end); break;
+    case Key::L: playback_->setLoop(!playback_->loop()); break;
+    case Key::F: fit(); break;
+    case Key::H:
+    case Key::F1: panels_.help = !panels_.help; break;
+    case Key::Tab: panels_.all = !panels_.all; break;
+    case Key::Escape: quit_ = true; break;
+    default: break;
+  }
+}
+
+void Session::mouseOnScene(const InputEvent& event) {
+  // left drag pans, the wheel zooms about the cursor, unless a panel has the mouse
+  if (const auto* m = std::get_if<MouseMove>(&event)) {
+    if (dragging_scene_) pan(m->x - mouse_x_, m->y - mouse_y_);
+    mouse_x_ = m->x;
+    mouse_y_ = m->y;
+  } else if (const auto* b = std::get_if<MouseButton>(&event)) {
+    if (b->button == 0) dragging_scene_ = b->down && !ui_->wantsMouse();
+  } else if (const auto* w = std::get_if<Wheel>(&event)) {
+    if (!ui_->wantsMouse() && w->dy != 0) zoom(mouse_x_, mouse_y_, std::pow(1.15, w->dy));
+  }
+}
+
+// --- camera
+
+std::optional<CameraView> Session::camera() const {
+  if (last_frame_.panels.empty()) return std::nullopt;
+  return cameraOf(last_frame_.panels.front());
+}
+
+void Session::setCamera(const CameraView& c) {
+  for (const auto& [key, value] : cameraKeys(c)) edits_.set(key, value);
+  scene::SceneSpec s = doc_.spec(edits_.overrides());
+  applySpec(std::move(s), false);
+}
+
+std::optional<CameraView> Session::currentCamera() const {
+  // a fixed camera from the edits is ahead of the last frame (several drags between frames)
+  if (last_frame_.panels.empty()) return std::nullopt;
+  const scene::ViewSpec& v = spec_.view;
+  if (v.camera == "fixed" && v.span > 0) return CameraView{v.center_x, v.center_y, v.span};
+  return cameraOf(last_frame_.panels.front());
+}
+
+void Session::pan(float dx, float dy) {
+  const auto c = currentCamera();
+  if (!c || (dx == 0 && dy == 0)) return;
+  setCamera(panned(*c, last_frame_.panels.front(), dx, dy));
+}
+
+void Session::zoom(float x, float y, double factor) {
+  const auto c = currentCamera();
+  if (!c) return;
+  setCamera(zoomed(*c, last_frame_.panels.front(), x, y, factor));
+}
+
+void Session::fit() {
+  edits_.erase("view.center");
+  edits_.erase("view.span");
+  edits_.set("view.camera", "\"fit\"");
+  applySpec(doc_.spec(edits_.overrides()), false);
+}
+
+// --- rendering
+
+std::optional<std::array<float, 4>> Session::widget(const std::string& key) const {
+  auto it = widgets_.find(key);
+  if (it == widgets_.end()) return std::nullopt;
+  return it->second;
+}
+
+void Session::setPlotRect(const std::array<float, 4>& window, const std::array<float, 4>& plot) {
+  plot_window_ = window;
+  plot_rect_ = plot;
+}
+
+void Session::ensureRenderer() {
+  // a new size or scale: a new renderer (and fonts at the new scale)
+  if (renderer_ && renderer_width_ == width_ && renderer_height_ == height_ && renderer_scale_ == ui_scale_) return;
+  renderer_.reset();
+  if (renderer_scale_ != ui_scale_) ui_ = std::make_unique<UiContext>(ui_scale_);
+  renderer_ = std::make_unique<render::Renderer>(render::RenderOptions{width_, height_, 0});
+  renderer_->attachUi(ui_->context());
+  relayout_ = true;
+  renderer_width_ = width_;
+  renderer_height_ = height_;
+  renderer_scale_ = ui_scale_;
+  picture_.reset();
+}
+
+viz::Frame Session::pictureFrame(Picture& picture, long& shown) {
+  // the sample at the playhead of the current generation; until it exists, the last picture
+  std::optional<viz::Frame> frame;
+  history_.read([&](const HistoryData& h) {
+    if (h.status.generation != generation_) return;
+    const long k = playback_->sampleIndex(h.status.samples);
+    const long want = static_cast<long>(std::floor(playback_->time() / playback_->timeline().sampleInterval() + 1e-6));
+    if (k < 0 || (k < want && !h.status.complete)) return;
+    frame = picture.frame(h.samples, k, h.extents);
+    shown = k;
+  });
+  if (!frame) return {};
+  return std::move(*frame);
+}
+
+const image::Image& Session::render() {
+  const auto t0 = Clock::now();
+  std::lock_guard lock(imguiLock());
+  ensureRenderer();
+  if (!picture_) picture_ = std::make_unique<Picture>(spec_, width_, height_);
+
+  // the panels (they may edit the scene, so the picture is built after them)
+  ui_->newFrame(width_, height_, pending_wall_s_ > 0 ? pending_wall_s_ : 1.0 / 60);
+  pending_wall_s_ = 0;
+  widgets_.clear();
+  plot_window_.reset();
+  plot_rect_.reset();
+  if (panels_.all) drawPanels(*this);
+  ui_->endFrame();
+  relayout_ = false;
+  if (!picture_) picture_ = std::make_unique<Picture>(spec_, width_, height_);
+
+  long shown = -1;
+  viz::Frame frame = pictureFrame(*picture_, shown);
+  if (!frame.panels.empty()) {
+    last_frame_ = frame;
+    shown_sample_ = shown;
+    shown_generation_ = generation_;
+  } else if (last_frame_.width == width_ && last_frame_.height == height_) {
+    frame = last_frame_;
+  } else {
+    frame.width = width_;
+    frame.height = height_;
+  }
+  addPlot(frame);
+  renderer_->drawWithUi(frame, image_);
+  render_ms_ = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  return image_;
+}
+
+// --- export
+
+image::Image Session::sceneFrame() {
+  std::lock_guard lock(imguiLock());
+  const int w = spec_.render.width, h = spec_.render.height;
+  if (!still_renderer_ || still_renderer_->lastDrawMs() < 0) still_renderer_.reset();
+  if (!still_picture_ || still_picture_->width() != w || still_picture_->height() != h) {
+    still_picture_ = std::make_unique<Picture>(spec_, w, h);
+    still_renderer_.reset();
+  }
+  if (!still_renderer_) still_renderer_ = std::make_unique<render::Renderer>(render::RenderOptions{w, h, spec_.render.msaa});
+  long shown = -1;
+  waitForPlayhead(60);
+  const viz::Frame frame = pictureFrame(*still_picture_, shown);
+  if (frame.panels.empty()) throw render::RenderError("the simulation has not reached the playhead yet");
+  return still_renderer_->draw(frame);
+}
+
+void Session::savePng(const std::string& path) { image::writePng(sceneFrame(), path); }
+
+std::string Session::sceneText() const {
+  std::string head = "# saved by ambient view from " + scene_path_ + "\n";
+  for (const std::string& o : edits_.overrides()) head += "#   --set " + o + "\n";
+  return head + doc_.text(edits_.overrides());
+}
+
+void Session::saveScene(const std::string& path) const {
+  const std::string text = sceneText();
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  if (!out) throw render::RenderError("cannot write " + path);
+}
+
+void Session::startVideo(const std::string& path) {
+  message_ = video_.start(spec_, path) ? "rendering " + path : "a video export is already running";
+}
+
+}  // namespace ambient::viewer

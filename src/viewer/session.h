@@ -1,0 +1,164 @@
+#pragma once
+// Session: one interactive view of a scene, with no window-system code. It owns the edited
+// scene, a simulation thread that runs ahead of the playhead, the history of samples (so
+// seeking back is instant), the camera, the Dear ImGui panels and an off-screen renderer.
+// A front-end only moves events in (handle) and images out (render); call every method from
+// one thread (the one that renders: it owns the OSMesa context).
+#include <array>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "image/image.h"
+#include "scene/load_scene.h"
+#include "viewer/camera_control.h"
+#include "viewer/edits.h"
+#include "viewer/history.h"
+#include "viewer/input.h"
+#include "viewer/playback.h"
+#include "viewer/sim_worker.h"
+#include "viewer/video_export.h"
+
+namespace ambient::render {
+class Renderer;
+}
+
+namespace ambient::viewer {
+
+class UiContext;
+
+struct SessionOptions {
+  std::string scene;               // path of the .toml file
+  std::vector<std::string> sets;   // --set key=value
+  int width = 1280, height = 720;  // px of the image render() gives
+  float ui_scale = 1;              // panels and fonts
+  bool playing = true;             // start playing
+};
+
+// which panels are open
+struct PanelsShown {
+  bool all = true;  // Tab hides every panel
+  bool playback = true, scene = true, view = true, diagnostics = true, help = false;
+};
+
+class Session {
+ public:
+  // Loads the scene and starts simulating it. Throws scene::SceneError for a bad file or --set.
+  explicit Session(const SessionOptions& options);
+  ~Session();
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+
+  // --- the front-end's side
+  void handle(const InputEvent& event);
+  // Moves the playhead by `wall_s` seconds of wall-clock time (times speed and pace).
+  void tick(double wall_s);
+  // The picture at the playhead with the panels over it, at the size of the last Resize.
+  // Valid until the next call. Throws render::RenderError.
+  const image::Image& render();
+  bool quitRequested() const { return quit_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+
+  // --- what the panels and keys do (scripts and tests call these too)
+  Playback& playback() { return *playback_; }
+  const Playback& playback() const { return *playback_; }
+  // Applies `key` = `value` (TOML text, as --set takes it) if the scene's validator accepts it;
+  // an edit of the simulation starts it again from t = 0. Returns the validator's message when
+  // it refuses (the scene is then unchanged), nothing when accepted.
+  std::optional<std::string> edit(const std::string& key, const std::string& value);
+  std::optional<std::string> unedit(const std::string& key);
+  const std::map<std::string, std::string>& refusals() const { return refusals_; }
+  const scene::SceneSpec& spec() const { return spec_; }
+  const Edits& edits() const { return edits_; }
+  const History& history() const { return history_; }
+  long generation() const { return generation_; }
+  HistoryStatus status() const { return history_.status(); }
+  // Waits (at most timeout_s) for the current run to reach t_end / for the sample at the playhead.
+  bool waitForSimulation(double timeout_s) const;
+  bool waitForPlayhead(double timeout_s) const;
+  // the last history sample the picture showed, and its generation (-1 before any)
+  long shownSample() const { return shown_sample_; }
+  long shownGeneration() const { return shown_generation_; }
+
+  // camera: the region of the main panel the last frame showed; pan/zoom make it a fixed camera
+  void pan(float dx_px, float dy_px);
+  void zoom(float x_px, float y_px, double factor);
+  void fit();
+  std::optional<CameraView> camera() const;
+
+  PanelsShown& panels() { return panels_; }
+  int plotColumn() const { return plot_column_; }
+  void setPlotColumn(int c) { plot_column_ = c; }
+  const std::vector<std::string>& columns() const { return columns_; }
+  // the rectangle (x, y, w, h px) a widget took in the last frame, by its key (tests aim at it)
+  std::optional<std::array<float, 4>> widget(const std::string& key) const;
+  void noteWidget(const std::string& key, const std::array<float, 4>& rect) { widgets_[key] = rect; }
+  void setPlotRect(const std::array<float, 4>& window, const std::array<float, 4>& plot);
+  double lastRenderMs() const { return render_ms_; }
+  // whether this frame lays the panels out again (the first frame, and the first after a resize)
+  bool relayout() const { return relayout_; }
+
+  // --- export
+  // The picture alone at the scene's [render] size at the playhead: the pixels `ambient render
+  // saved.toml --at t` gives for a scene saved now (saveScene). Needs the sample at the playhead.
+  image::Image sceneFrame();
+  void savePng(const std::string& path);
+  // A scene file holding the edits and the camera (TOML; the scene's own keys plus the edits).
+  void saveScene(const std::string& path) const;
+  std::string sceneText() const;
+  VideoExport& video() { return video_; }
+  void startVideo(const std::string& path);
+  std::string message() const { return message_; }       // the last export's result
+  void setMessage(const std::string& m) { message_ = m; }
+
+ private:
+  void applySpec(scene::SceneSpec spec, bool restart_simulation);
+  void shortcut(Key key);
+  void mouseOnScene(const InputEvent& event);
+  void ensureRenderer();
+  viz::Frame pictureFrame(Picture& picture, long& shown);
+  void addPlot(viz::Frame& frame);
+  void setCamera(const CameraView& c);
+  std::optional<CameraView> currentCamera() const;
+
+  scene::SceneDocument doc_;
+  std::string scene_path_;
+  Edits edits_;
+  scene::SceneSpec spec_;
+  long generation_ = 0;
+  History history_;
+  std::unique_ptr<SimWorker> worker_;
+  std::unique_ptr<Playback> playback_;
+  std::unique_ptr<UiContext> ui_;
+  std::unique_ptr<render::Renderer> renderer_;  // at width_ × height_, panels attached
+  std::unique_ptr<Picture> picture_;            // at width_ × height_
+  std::unique_ptr<render::Renderer> still_renderer_;  // at the scene's render size
+  std::unique_ptr<Picture> still_picture_;
+  VideoExport video_;
+
+  int width_, height_;
+  float ui_scale_;
+  int renderer_width_ = 0, renderer_height_ = 0;
+  float renderer_scale_ = 0;
+  double pending_wall_s_ = 0;     // wall time since the last render (ImGui's DeltaTime)
+  viz::Frame last_frame_;         // the last picture (kept while a new run has no sample yet)
+  long shown_sample_ = -1, shown_generation_ = -1;
+  image::Image image_;
+  PanelsShown panels_;
+  std::map<std::string, std::string> refusals_;  // key -> the validator's message
+  std::map<std::string, std::array<float, 4>> widgets_;
+  std::vector<std::string> columns_;
+  int plot_column_ = 0;
+  std::optional<std::array<float, 4>> plot_window_, plot_rect_;
+  bool dragging_scene_ = false;
+  bool relayout_ = true;
+  float mouse_x_ = 0, mouse_y_ = 0;
+  bool quit_ = false;
+  double render_ms_ = 0;
+  std::string message_;
+};
+
+}  // namespace ambient::viewer

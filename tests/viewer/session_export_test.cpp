@@ -1,0 +1,82 @@
+// Exports of the session: "save as scene" then `ambient render --at t` gives the session's
+// pixels; the PNG and the background MP4 with progress and cancel.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include "image/png.h"
+#include "session_driver.h"
+#include "temp_dir_test.h"
+
+namespace ambient::viewer {
+namespace {
+
+using namespace testing;
+
+class SessionExport : public ambient::testing::TempDirTest {};
+
+// `ambient render scene --at t -o png` through the real CLI
+int renderAt(const std::string& scene, double t, const std::string& png) {
+  char at[64];
+  std::snprintf(at, sizeof at, "%.17g", t);
+  const std::string cmd = std::string(AMBIENT_BINARY_DIR) + "/ambient render -q '" + scene + "' --at " + at +
+                          " -o '" + png + "'";
+  return std::system(cmd.c_str());
+}
+
+TEST_F(SessionExport, ASavedSceneRendersTheSessionsPixels) {
+  // edits of the physics and the view, a pan and a zoom, then a time mid-run
+  Session s(options("beanie_passive.toml", {"render.width=480", "render.height=270"}));
+  ASSERT_EQ(s.edit("beanie.1.phi", "0.7"), std::nullopt);
+  ASSERT_EQ(s.edit("view.ghosts", "3"), std::nullopt);
+  ASSERT_TRUE(s.waitForSimulation(60));
+  key(s, Key::Tab);
+  frames(s, 2);
+  moveTo(s, 200, 100);
+  s.handle(MouseButton{0, true});
+  moveTo(s, 260, 140);
+  s.handle(MouseButton{0, false});
+  s.handle(Wheel{0, 1});
+  for (int i = 0; i < 75; ++i) s.playback().step(1);
+  frames(s, 2);
+  const double t = s.playback().time();
+  ASSERT_GT(t, 1);
+
+  const image::Image mine = s.sceneFrame();
+  EXPECT_EQ(mine.width, 480);
+  EXPECT_EQ(mine.height, 270);
+  s.saveScene(file("saved.toml"));
+  ASSERT_EQ(renderAt(file("saved.toml"), t, file("render.png")), 0);
+  const image::Image theirs = image::readPng(file("render.png"));
+  EXPECT_TRUE(sameImage(mine, theirs)) << differingPixels(mine, theirs) << " pixels differ";
+
+  // and the PNG export is that image
+  s.savePng(file("frame.png"));
+  EXPECT_TRUE(sameImage(mine, image::readPng(file("frame.png"))));
+}
+
+TEST_F(SessionExport, TheVideoRendersInTheBackgroundAndCanBeCancelled) {
+  Session s(options("beanie_passive.toml", {"render.width=160", "render.height=90", "render.duration=1",
+                                          "simulate.t_end=2"}));
+  s.startVideo(file("a.mp4"));
+  // the session keeps rendering meanwhile
+  frames(s, 3);
+  ASSERT_TRUE(s.video().wait(120));
+  const VideoProgress p = s.video().progress();
+  EXPECT_EQ(p.done, p.total);
+  EXPECT_EQ(p.total, 31);
+  EXPECT_EQ(p.result, "wrote " + file("a.mp4"));
+  EXPECT_GT(std::filesystem::file_size(file("a.mp4")), 1000u);
+
+  Session long_run(options("beanie_passive.toml", {"render.width=320", "render.height=180", "render.duration=60"}));
+  long_run.startVideo(file("b.mp4"));
+  long_run.video().cancel();
+  ASSERT_TRUE(long_run.video().wait(120));
+  EXPECT_EQ(long_run.video().progress().result, "cancelled");
+  EXPECT_FALSE(std::filesystem::exists(file("b.mp4")));
+}
+
+}  // namespace
+}  // namespace ambient::viewer
