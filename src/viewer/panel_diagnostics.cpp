@@ -46,7 +46,7 @@ void lines(Session& session) {
     ImGui::Text("body velocity (%.4g, %.4g)", value(c, row, "u"), value(c, row, "v"));
   }
   const HistoryStatus st = session.status();
-  ImGui::Text("sample %ld of %ld, step %.4g s", k, st.samples, session.playback().timeline().sampleInterval());
+  ImGui::Text("sample %ld of %ld (every %.4g s)", k, st.samples, session.playback().timeline().sampleInterval());
 }
 
 }  // namespace

@@ -39,6 +39,8 @@ void timeline(Session& session, Playback& pb) {
   ImGui::Text("t = %.3f s   frame %d / %d   %.2fx real time   simulated to %.2f s%s", pb.time(), pb.frameIndex(),
               pb.timeline().frames - 1, rtf, st.simulated_t, st.complete ? "" : " (running)");
   if (!st.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", st.error.c_str());
+  if (!session.reloadError().empty())
+    ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "reload failed, the last good scene stays: %s", session.reloadError().c_str());
 }
 
 void exportRow(Session& session) {

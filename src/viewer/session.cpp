@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 
 #include "image/png.h"
@@ -17,6 +18,12 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+std::filesystem::file_time_type fileTime(const std::string& path) {
+  std::error_code ec;
+  const auto t = std::filesystem::last_write_time(path, ec);
+  return ec ? std::filesystem::file_time_type() : t;
+}
+
 double videoSeconds(const scene::SceneSpec& s) {
   return s.render.duration > 0 ? s.render.duration : s.simulate.t_end;
 }
@@ -24,10 +31,11 @@ double videoSeconds(const scene::SceneSpec& s) {
 }  // namespace
 
 Session::Session(const SessionOptions& o)
-    : doc_(o.scene), scene_path_(o.scene), edits_(o.sets), width_(o.width), height_(o.height),
+    : doc_(std::make_unique<scene::SceneDocument>(o.scene)), scene_path_(o.scene), edits_(o.sets), width_(o.width), height_(o.height),
       ui_scale_(o.ui_scale) {
   std::lock_guard lock(imguiLock());
-  spec_ = doc_.spec(edits_.overrides());
+  spec_ = doc_->spec(edits_.overrides());
+  file_time_ = fileTime(scene_path_);
   worker_ = std::make_unique<SimWorker>(history_);
   ui_ = std::make_unique<UiContext>(ui_scale_);
   applySpec(spec_, true);
@@ -67,7 +75,7 @@ std::optional<std::string> Session::edit(const std::string& key, const std::stri
   // the validator decides; a refusal leaves the scene as it was
   scene::SceneSpec candidate;
   try {
-    candidate = doc_.spec(edits_.with(key, value));
+    candidate = doc_->spec(edits_.with(key, value));
   } catch (const scene::SceneError& e) {
     refusals_[key] = e.what();
     return std::string(e.what());
@@ -82,7 +90,7 @@ std::optional<std::string> Session::unedit(const std::string& key) {
   if (!edits_.has(key)) return std::nullopt;
   scene::SceneSpec candidate;
   try {
-    candidate = doc_.spec(edits_.without(key));
+    candidate = doc_->spec(edits_.without(key));
   } catch (const scene::SceneError& e) {
     return std::string(e.what());
   }
@@ -100,12 +108,44 @@ bool Session::waitForPlayhead(double timeout_s) const {
 
 void Session::tick(double wall_s) {
   pending_wall_s_ += wall_s;
+  since_file_check_ += wall_s;
+  if (since_file_check_ >= 0.5) reloadIfChanged();
   playback_->advance(wall_s, history_.status().samples);
+}
+
+bool Session::reloadIfChanged() {
+  // the scene file changed on disk: load it with the edits (the camera among them); a broken
+  // file leaves the last good scene running and says why
+  since_file_check_ = 0;
+  const auto t = fileTime(scene_path_);
+  if (t == file_time_) return false;
+  file_time_ = t;
+  try {
+    auto doc = std::make_unique<scene::SceneDocument>(scene_path_);
+    scene::SceneSpec spec = doc->spec(edits_.overrides());
+    doc_ = std::move(doc);
+    reload_error_.clear();
+    applySpec(std::move(spec), true);
+    message_ = "reloaded " + scene_path_;
+  } catch (const scene::SceneError& e) {
+    reload_error_ = e.what();
+  }
+  return true;
+}
+
+bool Session::needsRender() const {
+  // anything that can change the picture or the panels since the last frame
+  const HistoryStatus st = history_.status();
+  const auto v = video_.progress();
+  const RenderStamp now{events_, generation_, st.samples, st.complete, playback_->time(), playback_->playing(),
+                        v.running, v.done, width_, height_};
+  return settle_ > 0 || !(now == stamp_);
 }
 
 // --- input
 
 void Session::handle(const InputEvent& event) {
+  ++events_;
   if (const auto* r = std::get_if<Resize>(&event)) {
     width_ = std::max(16, r->width);
     height_ = std::max(16, r->height);
@@ -162,7 +202,7 @@ std::optional<CameraView> Session::camera() const {
 
 void Session::setCamera(const CameraView& c) {
   for (const auto& [key, value] : cameraKeys(c)) edits_.set(key, value);
-  scene::SceneSpec s = doc_.spec(edits_.overrides());
+  scene::SceneSpec s = doc_->spec(edits_.overrides());
   applySpec(std::move(s), false);
 }
 
@@ -190,7 +230,7 @@ void Session::fit() {
   edits_.erase("view.center");
   edits_.erase("view.span");
   edits_.set("view.camera", "\"fit\"");
-  applySpec(doc_.spec(edits_.overrides()), false);
+  applySpec(doc_->spec(edits_.overrides()), false);
 }
 
 // --- rendering
@@ -266,6 +306,13 @@ const image::Image& Session::render() {
   }
   addPlot(frame);
   renderer_->drawWithUi(frame, image_);
+  const HistoryStatus st = history_.status();
+  const auto v = video_.progress();
+  const RenderStamp now{events_, generation_, st.samples, st.complete, playback_->time(), playback_->playing(),
+                        v.running, v.done, width_, height_};
+  // a few more frames after a change: ImGui settles some interactions over two or three frames
+  settle_ = now == stamp_ ? std::max(0, settle_ - 1) : 3;
+  stamp_ = now;
   render_ms_ = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   return image_;
 }
@@ -293,7 +340,7 @@ void Session::savePng(const std::string& path) { image::writePng(sceneFrame(), p
 std::string Session::sceneText() const {
   std::string head = "# saved by ambient view from " + scene_path_ + "\n";
   for (const std::string& o : edits_.overrides()) head += "#   --set " + o + "\n";
-  return head + doc_.text(edits_.overrides());
+  return head + doc_->text(edits_.overrides());
 }
 
 void Session::saveScene(const std::string& path) const {

@@ -5,6 +5,7 @@
 // A front-end only moves events in (handle) and images out (render); call every method from
 // one thread (the one that renders: it owns the OSMesa context).
 #include <array>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <optional>
@@ -59,6 +60,13 @@ class Session {
   // Valid until the next call. Throws render::RenderError.
   const image::Image& render();
   bool quitRequested() const { return quit_; }
+  // Whether render() would show anything new (input, playing, simulation or export progress);
+  // a front-end may skip idle frames.
+  bool needsRender() const;
+  // Reloads the scene file if it changed on disk (tick() checks twice a second). The edits and
+  // the camera stay; a file that does not load leaves the last good scene (reloadError says why).
+  bool reloadIfChanged();
+  const std::string& reloadError() const { return reload_error_; }
   int width() const { return width_; }
   int height() const { return height_; }
 
@@ -124,7 +132,7 @@ class Session {
   void setCamera(const CameraView& c);
   std::optional<CameraView> currentCamera() const;
 
-  scene::SceneDocument doc_;
+  std::unique_ptr<scene::SceneDocument> doc_;
   std::string scene_path_;
   Edits edits_;
   scene::SceneSpec spec_;
@@ -153,6 +161,21 @@ class Session {
   std::vector<std::string> columns_;
   int plot_column_ = 0;
   std::optional<std::array<float, 4>> plot_window_, plot_rect_;
+  // what the last frame showed, for needsRender
+  struct RenderStamp {
+    long events = -1, generation = -1, samples = -1;
+    bool complete = false;
+    double t = -1;
+    bool playing = false, exporting = false;
+    int exported = 0, width = 0, height = 0;
+    bool operator==(const RenderStamp&) const = default;
+  };
+  RenderStamp stamp_;
+  long events_ = 0;
+  int settle_ = 0;
+  std::filesystem::file_time_type file_time_{};
+  double since_file_check_ = 0;  // s of wall time
+  std::string reload_error_;
   bool dragging_scene_ = false;
   bool relayout_ = true;
   float mouse_x_ = 0, mouse_y_ = 0;

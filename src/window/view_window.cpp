@@ -46,6 +46,11 @@ void sessionLoop(const viewer::SessionOptions& options, Exchange& x, std::atomic
       const auto now = Clock::now();
       session.tick(std::chrono::duration<double>(now - last).count());
       last = now;
+      // nothing new (paused, no input, the run complete): no frame
+      if (!session.needsRender()) {
+        std::this_thread::sleep_until(now + std::chrono::milliseconds(16));
+        continue;
+      }
       const image::Image& img = session.render();
       {
         std::lock_guard lock(x.mutex);

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "image/png.h"
 #include "session_driver.h"
@@ -76,6 +78,46 @@ TEST_F(SessionExport, TheVideoRendersInTheBackgroundAndCanBeCancelled) {
   ASSERT_TRUE(long_run.video().wait(120));
   EXPECT_EQ(long_run.video().progress().result, "cancelled");
   EXPECT_FALSE(std::filesystem::exists(file("b.mp4")));
+}
+
+TEST_F(SessionExport, AChangedSceneFileIsReloadedAndABrokenOneKeepsTheLastGoodScene) {
+  // a copy of the default scene, edited on disk while the session runs
+  namespace fs = std::filesystem;
+  const std::string path = file("scene.toml");
+  fs::copy_file(scenePath("beanie_passive.toml"), path);
+  Session live([&] {
+    SessionOptions o = options("beanie_passive.toml", {"view.span=9"});
+    o.scene = path;
+    return o;
+  }());
+  ASSERT_TRUE(live.waitForSimulation(60));
+  EXPECT_FALSE(live.reloadIfChanged());
+  const long gen = live.generation();
+
+  // rewrite phi = 1.0 as 0.5, with a later modification time
+  auto rewrite = [&](const std::string& from, const std::string& to) {
+    std::ifstream in(path);
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    in.close();
+    text.replace(text.find(from), from.size(), to);
+    std::ofstream(path) << text;
+    fs::last_write_time(path, fs::last_write_time(path) + std::chrono::seconds(2));
+  };
+  rewrite("phi = 1.0", "phi = 0.5");
+  EXPECT_TRUE(live.reloadIfChanged());
+  EXPECT_EQ(live.spec().beanie.starts[0].phi, 0.5);
+  EXPECT_EQ(live.spec().view.span, 9);  // the edits stay
+  EXPECT_GT(live.generation(), gen);
+  EXPECT_TRUE(live.reloadError().empty());
+
+  // a broken file: its error is shown, the scene and its run stay
+  rewrite("phi = 0.5", "phi = \"half\"");
+  const long good = live.generation();
+  EXPECT_TRUE(live.reloadIfChanged());
+  EXPECT_NE(live.reloadError().find("phi"), std::string::npos) << live.reloadError();
+  EXPECT_EQ(live.spec().beanie.starts[0].phi, 0.5);
+  EXPECT_EQ(live.generation(), good);
+  frames(live, 3);
 }
 
 }  // namespace
