@@ -44,6 +44,7 @@ int runSweep(const SweepArgs& args);
 struct ViewArgs : SceneArgs {
   int width = 1280, height = 720;  // window size, screen coordinates
   bool paused = false;             // start paused
+  double at = 0;                   // s, the playhead at the start
   double exit_after = 0;           // s of wall time, then close (tests)
   std::string screenshot;          // PNG of the last image shown, written on exit
 };

@@ -75,6 +75,7 @@ CLI::App* addView(CLI::App& app, ViewArgs& a) {
   c->add_option("--width", a.width, "Window width (default 1280)")->check(CLI::Range(64, 16384));
   c->add_option("--height", a.height, "Window height (default 720)")->check(CLI::Range(64, 16384));
   c->add_flag("--paused", a.paused, "Start paused");
+  c->add_option("--at", a.at, "Start at this simulated time, s (default 0)")->check(CLI::NonNegativeNumber);
   c->add_option("--exit-after", a.exit_after, "Close after this many seconds (for scripts and tests)")
       ->check(CLI::NonNegativeNumber);
   c->add_option("--screenshot", a.screenshot, "On exit, write the last image the window showed (PNG)");

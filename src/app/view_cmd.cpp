@@ -4,6 +4,7 @@
 
 #include "app/commands.h"
 #include "app/errors.h"
+#include "scene/load_scene.h"
 #include "window/view_window.h"
 
 namespace ambient::app {
@@ -21,6 +22,8 @@ int noDisplay(const std::string& why) {
 }  // namespace
 
 int runView(const ViewArgs& args) {
+  // a bad scene is reported as such, display or not
+  scene::loadScene(args.scene, args.sets);
   const char* display = std::getenv("DISPLAY");
   const char* wayland = std::getenv("WAYLAND_DISPLAY");
   if ((!display || !*display) && (!wayland || !*wayland)) return noDisplay("DISPLAY is not set");
@@ -30,6 +33,7 @@ int runView(const ViewArgs& args) {
   s.width = args.width;
   s.height = args.height;
   s.playing = !args.paused;
+  s.at = args.at;
   window::WindowOptions w;
   w.exit_after = args.exit_after;
   w.screenshot = args.screenshot;

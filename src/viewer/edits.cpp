@@ -51,6 +51,8 @@ std::vector<std::string> Edits::without(const std::string& key) const {
 }
 
 bool Edits::affectsSimulation(const std::string& key) {
+  // the frame rate and the video's length set the sample grid the history is kept on
+  if (key == "render.fps" || key == "render.duration") return true;
   for (const char* prefix : {"view.", "render.", "scene.title", "figure.", "sweep."})
     if (key.rfind(prefix, 0) == 0) return false;
   return true;

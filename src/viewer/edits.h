@@ -21,7 +21,8 @@ class Edits {
   std::vector<std::string> overrides() const;
   bool has(const std::string& key) const;
 
-  // Whether an edit of `key` changes the simulation (anything but [view], [render], [scene]).
+  // Whether an edit of `key` changes the simulation or its sample grid (anything but [view],
+  // [scene] title and [render], except [render] fps and duration).
   static bool affectsSimulation(const std::string& key);
 
  private:

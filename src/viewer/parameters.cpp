@@ -2,76 +2,88 @@
 #include "viewer/parameters.h"
 
 #include <cmath>
+#include <utility>
+
+#include "scene/scene_keys.h"
 
 namespace ambient::viewer {
 namespace {
 
-constexpr const char* kPositive = "> 0";
-constexpr const char* kNonNegative = ">= 0";
+// the key's section as the validator's table names it: "beanie.2.m" -> ("beanie", "m")
+std::pair<std::string, std::string> tableKey(const std::string& key) {
+  const size_t first = key.find('.'), last = key.rfind('.');
+  return {key.substr(0, first), key.substr(last + 1)};
+}
 
-// appends one number; the widget starts at 0 for limited values
+// appends one number with its unit and limits from the validator's key table (scene_keys.h);
+// the widget's range follows the limit
 void add(std::vector<Parameter>& out, const std::string& group, const std::string& key,
-         const std::string& label, const std::string& unit, const char* limit, double value,
-         double speed = 0.01) {
-  Parameter p{group, key, label, unit, limit, value, 0, 0, speed};
-  if (std::string(limit) == kPositive) p.min = 1e-6, p.max = 1e6;
-  if (std::string(limit) == kNonNegative) p.min = 0, p.max = 1e6;
+         const std::string& label, double value, double speed = 0.01) {
+  Parameter p{group, key, label, "", "", value, 0, 0, speed};
+  const auto [section, name] = tableKey(key);
+  for (const scene::KeyInfo& k : scene::sceneKeys())
+    if (k.section == section && k.key == name) {
+      p.unit = std::string(k.unit);
+      p.limit = std::string(k.limits);
+    }
+  if (p.limit == "> 0") p.min = 1e-9, p.max = 1e9;
+  if (p.limit.rfind("\u2265 0", 0) == 0 || p.limit.rfind(">= 0", 0) == 0) p.min = 0, p.max = 1e9;
   out.push_back(p);
 }
 
 void beanieParameters(const scene::SceneSpec& spec, std::vector<Parameter>& out) {
   const sim::PlatformParams& pl = spec.beanie.platform;
-  add(out, "platform", "platform.M", "M", "kg", kPositive, pl.M);
-  add(out, "platform", "platform.amplitude", "A", "m", kNonNegative, pl.amplitude);
-  add(out, "platform", "platform.omega", "omega", "rad/s", kPositive, pl.omega, 0.005);
-  add(out, "platform", "platform.K", "K", "N/m", kNonNegative, pl.K);
-  add(out, "platform", "platform.c", "c", "N s/m", kNonNegative, pl.c);
+  add(out, "platform", "platform.M", "M", pl.M);
+  add(out, "platform", "platform.amplitude", "A", pl.amplitude);
+  add(out, "platform", "platform.omega", "omega", pl.omega, 0.005);
+  add(out, "platform", "platform.K", "K", pl.K);
+  add(out, "platform", "platform.c", "c", pl.c);
   for (size_t i = 0; i < spec.beanie.beanies.size(); ++i) {
     const std::string g = "beanie " + std::to_string(i + 1), k = "beanie." + std::to_string(i + 1) + ".";
     const sim::BeanieParams& b = spec.beanie.beanies[i];
     const sim::BeanieStart& s = spec.beanie.starts[i];
-    add(out, g, k + "m", "m", "kg", kPositive, b.m);
-    add(out, g, k + "B", "B", "kg m^2", kPositive, b.B);
-    add(out, g, k + "C", "C", "kg m^2", kPositive, b.C);
-    add(out, g, k + "a", "a", "m", kNonNegative, b.a);
-    add(out, g, k + "k", "k", "N m/rad", kNonNegative, b.k);
-    add(out, g, k + "x", "x", "m", "", s.x);
-    add(out, g, k + "y", "y", "m", "", s.y);
-    add(out, g, k + "theta", "theta", "rad", "", s.theta);
-    add(out, g, k + "phi", "phi", "rad", "", s.phi);
-    add(out, g, k + "thetad", "thetad", "rad/s", "", s.thetad);
-    add(out, g, k + "phid", "phid", "rad/s", "", s.phid);
+    add(out, g, k + "m", "m", b.m);
+    add(out, g, k + "B", "B", b.B);
+    add(out, g, k + "C", "C", b.C);
+    add(out, g, k + "a", "a", b.a);
+    add(out, g, k + "k", "k", b.k);
+    add(out, g, k + "x", "x", s.x);
+    add(out, g, k + "y", "y", s.y);
+    add(out, g, k + "theta", "theta", s.theta);
+    add(out, g, k + "phi", "phi", s.phi);
+    add(out, g, k + "thetad", "thetad", s.thetad);
+    add(out, g, k + "phid", "phid", s.phid);
   }
 }
 
 void vortexParameters(const scene::SceneSpec& spec, std::vector<Parameter>& out) {
   const sim::CylinderParams& b = spec.vortex.body;
-  add(out, "body", "body.R", "R", "", kPositive, b.R);
-  add(out, "body", "body.m", "m", "", kPositive, b.m < 0 ? M_PI * b.R * b.R : b.m);
-  add(out, "body", "body.u", "u", "", "", b.u);
-  add(out, "body", "body.v", "v", "", "", b.v);
-  add(out, "body", "body.spin", "spin", "rad/s", "", b.spin);
+  add(out, "body", "body.R", "R", b.R);
+  add(out, "body", "body.m", "m", b.m < 0 ? M_PI * b.R * b.R : b.m);
+  add(out, "body", "body.u", "u", b.u);
+  add(out, "body", "body.v", "v", b.v);
+  add(out, "body", "body.spin", "spin", b.spin);
   for (size_t i = 0; i < spec.vortex.vortices.size(); ++i) {
     const std::string g = "vortex " + std::to_string(i + 1), k = "vortex." + std::to_string(i + 1) + ".";
     const sim::PointVortex& v = spec.vortex.vortices[i];
-    add(out, g, k + "x", "x", "", "", v.x);
-    add(out, g, k + "y", "y", "", "", v.y);
-    add(out, g, k + "kappa", "kappa", "", "", v.kappa);
+    add(out, g, k + "x", "x", v.x);
+    add(out, g, k + "y", "y", v.y);
+    add(out, g, k + "kappa", "kappa", v.kappa);
   }
   const sim::NeighbourSpec& n = spec.vortex.neighbour;
   if (n.enabled) {
-    add(out, "neighbour", "neighbour.x", "x", "", "", n.x);
-    add(out, "neighbour", "neighbour.y", "y", "", "", n.y);
-    add(out, "neighbour", "neighbour.impact_angle", "impact angle", "rad", "", n.impact_angle, 0.002);
-    add(out, "neighbour", "neighbour.kappa", "kappa", "", "", n.kappa);
+    add(out, "neighbour", "neighbour.x", "x", n.x);
+    add(out, "neighbour", "neighbour.y", "y", n.y);
+    add(out, "neighbour", "neighbour.impact_angle", "impact angle", n.impact_angle, 0.002);
+    add(out, "neighbour", "neighbour.kappa", "kappa", n.kappa);
   }
   const sim::EjectionSpec& e = spec.vortex.ejection;
   if (e.controller != sim::EjectionController::None) {
-    add(out, "ejection", "ejection.interval", "interval", "s", kPositive, e.interval);
-    add(out, "ejection", "ejection.gamma", "gamma", "", "", e.gamma);
-    add(out, "ejection", "ejection.alpha", "alpha", "rad", "", e.alpha);
-    add(out, "ejection", "ejection.kp", "kp", "", kNonNegative, e.kp);
-    add(out, "ejection", "ejection.kd", "kd", "", kNonNegative, e.kd);
+    add(out, "ejection", "ejection.interval", "interval", e.interval);
+    add(out, "ejection", "ejection.gamma", "gamma", e.gamma);
+    add(out, "ejection", "ejection.alpha", "alpha", e.alpha);
+    add(out, "ejection", "ejection.kp", "kp", e.kp);
+    add(out, "ejection", "ejection.kd", "kd", e.kd);
   }
 }
 
@@ -81,7 +93,7 @@ std::vector<Parameter> sceneParameters(const scene::SceneSpec& spec) {
   std::vector<Parameter> out;
   if (spec.system == scene::SystemKind::Vortex) vortexParameters(spec, out);
   else beanieParameters(spec, out);
-  add(out, "simulate", "simulate.t_end", "t_end", "s", kPositive, spec.simulate.t_end, 0.1);
+  add(out, "simulate", "simulate.t_end", "t_end", spec.simulate.t_end, 0.1);
   return out;
 }
 

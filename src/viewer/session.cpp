@@ -40,6 +40,7 @@ Session::Session(const SessionOptions& o)
   ui_ = std::make_unique<UiContext>(ui_scale_);
   applySpec(spec_, true);
   playback_->setPlaying(o.playing);
+  playback_->seek(o.at);
 }
 
 Session::~Session() {
@@ -338,9 +339,11 @@ image::Image Session::sceneFrame() {
 void Session::savePng(const std::string& path) { image::writePng(sceneFrame(), path); }
 
 std::string Session::sceneText() const {
+  // the edits, the camera, and the playhead as the still's time ([render] at)
+  std::vector<std::string> sets = edits_.with("render.at", formatNumber(playback_->time()));
   std::string head = "# saved by ambient view from " + scene_path_ + "\n";
-  for (const std::string& o : edits_.overrides()) head += "#   --set " + o + "\n";
-  return head + doc_->text(edits_.overrides());
+  for (const std::string& o : sets) head += "#   --set " + o + "\n";
+  return head + doc_->text(sets);
 }
 
 void Session::saveScene(const std::string& path) const {

@@ -36,6 +36,7 @@ struct SessionOptions {
   int width = 1280, height = 720;  // px of the image render() gives
   float ui_scale = 1;              // panels and fonts
   bool playing = true;             // start playing
+  double at = 0;                   // s, the playhead at the start
 };
 
 // which panels are open
@@ -114,7 +115,8 @@ class Session {
   // saved.toml --at t` gives for a scene saved now (saveScene). Needs the sample at the playhead.
   image::Image sceneFrame();
   void savePng(const std::string& path);
-  // A scene file holding the edits and the camera (TOML; the scene's own keys plus the edits).
+  // A scene file holding the edits, the camera and the playhead as [render] at (TOML: the
+  // scene's own keys plus these), so `ambient render saved.toml -o x.png` draws sceneFrame().
   void saveScene(const std::string& path) const;
   std::string sceneText() const;
   VideoExport& video() { return video_; }

@@ -14,6 +14,10 @@ run no_display 2 env -u DISPLAY -u WAYLAND_DISPLAY "$AMBIENT" view "$SCENE"
 contains no_display no_display.err "ambient render"
 contains no_display no_display.err "ambient serve"
 
+# a bad scene is a bad scene, display or not
+run bad_scene 2 env -u DISPLAY -u WAYLAND_DISPLAY "$AMBIENT" view missing.toml
+contains bad_scene bad_scene.err "missing.toml"
+
 # the session inside Xvfb (xvfb-run starts and stops its server by pid)
 cat >inner.sh <<'INNER'
 set -u
@@ -26,11 +30,16 @@ id=$(timeout 30 xdotool search --sync --onlyvisible --name "ambient view" | head
 # a resize (the session renders at the new framebuffer size), then the run is simulated
 xdotool windowsize --sync "$id" 1280 720
 sleep 4
-# input as a user gives it: focus, the pointer over the picture, three steps, the help panel
+# input as a user gives it: focus, the pointer over the picture, three steps, the help panel,
+# a zoom
 xdotool windowfocus --sync "$id"
-xdotool mousemove --window "$id" 640 200
+xdotool mousemove --window "$id" 640 480
 sleep 0.5
 for k in Right Right Right h; do xdotool key "$k"; sleep 0.3; done
+# the wheel over the picture zooms about the cursor (two notches)
+xdotool click 4
+sleep 0.3
+xdotool click 4
 sleep 1.5
 import -window "$id" window.png
 xdotool key Escape

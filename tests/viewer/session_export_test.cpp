@@ -53,6 +53,11 @@ TEST_F(SessionExport, ASavedSceneRendersTheSessionsPixels) {
   ASSERT_EQ(renderAt(file("saved.toml"), t, file("render.png")), 0);
   const image::Image theirs = image::readPng(file("render.png"));
   EXPECT_TRUE(sameImage(mine, theirs)) << differingPixels(mine, theirs) << " pixels differ";
+  // the saved [render] at is the playhead: no --at needed
+  const std::string plain = std::string(AMBIENT_BINARY_DIR) + "/ambient render -q '" + file("saved.toml") + "' -o '" +
+                            file("plain.png") + "'";
+  ASSERT_EQ(std::system(plain.c_str()), 0);
+  EXPECT_TRUE(sameImage(mine, image::readPng(file("plain.png"))));
 
   // and the PNG export is that image
   s.savePng(file("frame.png"));

@@ -68,6 +68,28 @@ TEST(Session, TypedDriveFrequencyInTheBandRaisesTheMeanSpeed) {
   EXPECT_GT(differingPixels(before, after), 100);
 }
 
+TEST(Session, DraggingTheFrequencyFieldIntoTheBandRaisesTheMeanSpeed) {
+  // the same physics by a mouse drag on the field: 120 px right at 0.005 rad/s a pixel
+  Session s(options("fig3_8_trajectories.toml", {"platform.omega=0.6", "simulate.t_end=60"}));
+  ASSERT_TRUE(s.waitForSimulation(120));
+  frames(s, 3);
+  const double outside = lateMean(s, "xi1");
+  const auto r = s.widget("platform.omega");
+  ASSERT_TRUE(r);
+  const float x = (*r)[0] + 0.5f * (*r)[2], y = (*r)[1] + 0.5f * (*r)[3];
+  moveTo(s, x, y);
+  s.handle(MouseButton{0, true});
+  frames(s, 2);
+  moveTo(s, x + 120, y);
+  s.handle(MouseButton{0, false});
+  frames(s, 2);
+  EXPECT_NEAR(s.spec().beanie.platform.omega, 1.2, 0.02);
+  EXPECT_EQ(s.spec().view.camera, "follow");  // a drag on a panel is no pan of the picture
+  ASSERT_TRUE(s.waitForSimulation(120));
+  const double inside = lateMean(s, "xi1");
+  EXPECT_GT(inside, 5 * std::abs(outside)) << "outside " << outside << " inside " << inside;
+}
+
 TEST(Session, ScrubbingBackShowsTheEarlierFramesPixels) {
   Session s(options("beanie_passive.toml"));
   ASSERT_TRUE(s.waitForSimulation(60));
