@@ -19,11 +19,17 @@ void combo(Session& session, const char* label, const std::string& key, const st
 }
 
 void layers(Session& session, const scene::ViewSpec& v, bool beanie) {
-  // an empty list means the system's defaults: every layer (ghosts and streamlines by their keys)
+  // an empty list means the system's defaults: every layer but ghosts (on with view.ghosts > 0),
+  // streamlines (view.streamlines) and the colour bar (view.arrow_speed_color), as the views say
   const std::vector<std::string> all = beanie
       ? std::vector<std::string>{"platform", "trail", "ghosts", "beanie", "overlay"}
       : std::vector<std::string>{"flow", "streamlines", "trails", "vortices", "body", "path", "colorbar", "overlay"};
-  std::vector<std::string> on = v.layers.empty() ? all : v.layers;
+  std::vector<std::string> on = v.layers;
+  if (on.empty())
+    for (const std::string& name : all)
+      if ((name != "ghosts" || v.ghosts > 0) && (name != "streamlines" || v.streamlines) &&
+          (name != "colorbar" || v.arrow_speed_color))
+        on.push_back(name);
   bool changed = false;
   for (const std::string& name : all) {
     bool shown = std::find(on.begin(), on.end(), name) != on.end();
