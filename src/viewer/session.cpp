@@ -8,7 +8,8 @@
 #include <fstream>
 
 #include "image/png.h"
-#include "render/renderer.h"
+#include "render/offscreen_renderer.h"
+#include "render/ui_layer.h"
 #include "viewer/imgui_lock.h"
 #include "viewer/panels.h"
 #include "viewer/ui_context.h"
@@ -48,8 +49,17 @@ Session::~Session() {
   video_.cancel();
   std::lock_guard lock(imguiLock());
   still_renderer_.reset();
-  renderer_.reset();
+  releaseTarget();
   ui_.reset();
+}
+
+void Session::releaseTarget() {
+  // GL objects go with their context current
+  if (!target_) return;
+  target_->bind();
+  ui_layer_.reset();
+  renderer_.reset();
+  target_.reset();
 }
 
 void Session::applySpec(scene::SceneSpec spec, bool restart_simulation) {
@@ -248,17 +258,29 @@ void Session::setPlotRect(const std::array<float, 4>& window, const std::array<f
 }
 
 void Session::ensureRenderer() {
-  // a new size or scale: a new renderer (and fonts at the new scale)
-  if (renderer_ && renderer_width_ == width_ && renderer_height_ == height_ && renderer_scale_ == ui_scale_) return;
-  renderer_.reset();
-  if (renderer_scale_ != ui_scale_) ui_ = std::make_unique<UiContext>(ui_scale_);
-  renderer_ = std::make_unique<render::Renderer>(render::RenderOptions{width_, height_, 0});
-  renderer_->attachUi(ui_->context());
-  relayout_ = true;
-  renderer_width_ = width_;
-  renderer_height_ = height_;
+  // a new scale: new fonts, so a new ImGui context and its backend
+  if (target_ && renderer_scale_ != ui_scale_) {
+    target_->bind();
+    ui_layer_.reset();
+    ui_ = std::make_unique<UiContext>(ui_scale_);
+    ui_layer_ = std::make_unique<render::UiLayer>(ui_->context());
+    relayout_ = true;
+  }
   renderer_scale_ = ui_scale_;
-  picture_.reset();
+  if (!target_) {
+    target_ = std::make_unique<render::OffscreenTarget>(render::OffscreenOptions{width_, height_});
+    renderer_ = std::make_unique<render::Renderer>();
+    ui_layer_ = std::make_unique<render::UiLayer>(ui_->context());
+    relayout_ = true;
+    picture_.reset();
+    return;
+  }
+  // a new size: the same context and renderer, new framebuffers
+  if (target_->width() != width_ || target_->height() != height_) {
+    target_->resize(width_, height_);
+    relayout_ = true;
+    picture_.reset();
+  }
 }
 
 viz::Frame Session::pictureFrame(Picture& picture, long& shown) {
@@ -306,7 +328,12 @@ const image::Image& Session::render() {
     frame.height = height_;
   }
   addPlot(frame);
-  renderer_->drawWithUi(frame, image_);
+  // the picture, the panels over it in the same framebuffer, then the read back
+  renderer_->draw(frame, *target_);
+  target_->bind();
+  ui_layer_->draw();
+  if (image_.width != width_ || image_.height != height_) image_ = image::Image(width_, height_);
+  target_->readPixels(image_.rgba.data());
   const HistoryStatus st = history_.status();
   const auto v = video_.progress();
   const RenderStamp now{events_, generation_, st.samples, st.complete, playback_->time(), playback_->playing(),
@@ -323,12 +350,11 @@ const image::Image& Session::render() {
 image::Image Session::sceneFrame() {
   std::lock_guard lock(imguiLock());
   const int w = spec_.render.width, h = spec_.render.height;
-  if (!still_renderer_ || still_renderer_->lastDrawMs() < 0) still_renderer_.reset();
   if (!still_picture_ || still_picture_->width() != w || still_picture_->height() != h) {
     still_picture_ = std::make_unique<Picture>(spec_, w, h);
-    still_renderer_.reset();
+    still_renderer_.reset();  // a new size or msaa
   }
-  if (!still_renderer_) still_renderer_ = std::make_unique<render::Renderer>(render::RenderOptions{w, h, spec_.render.msaa});
+  if (!still_renderer_) still_renderer_ = std::make_unique<render::OffscreenRenderer>(render::RenderOptions{w, h, spec_.render.msaa});
   long shown = -1;
   waitForPlayhead(60);
   const viz::Frame frame = pictureFrame(*still_picture_, shown);

@@ -23,7 +23,10 @@
 #include "viewer/video_export.h"
 
 namespace ambient::render {
+class OffscreenRenderer;
+class OffscreenTarget;
 class Renderer;
+class UiLayer;
 }
 
 namespace ambient::viewer {
@@ -129,6 +132,7 @@ class Session {
   void shortcut(Key key);
   void mouseOnScene(const InputEvent& event);
   void ensureRenderer();
+  void releaseTarget();
   viz::Frame pictureFrame(Picture& picture, long& shown);
   void addPlot(viz::Frame& frame);
   void setCamera(const CameraView& c);
@@ -143,15 +147,18 @@ class Session {
   std::unique_ptr<SimWorker> worker_;
   std::unique_ptr<Playback> playback_;
   std::unique_ptr<UiContext> ui_;
-  std::unique_ptr<render::Renderer> renderer_;  // at width_ × height_, panels attached
+  // the picture and the panels: an OSMesa target of width_ × height_, the renderer drawing the
+  // scene into it and the panels' ImGui backend, all in the target's context
+  std::unique_ptr<render::OffscreenTarget> target_;
+  std::unique_ptr<render::Renderer> renderer_;
+  std::unique_ptr<render::UiLayer> ui_layer_;
   std::unique_ptr<Picture> picture_;            // at width_ × height_
-  std::unique_ptr<render::Renderer> still_renderer_;  // at the scene's render size
+  std::unique_ptr<render::OffscreenRenderer> still_renderer_;  // at the scene's render size
   std::unique_ptr<Picture> still_picture_;
   VideoExport video_;
 
   int width_, height_;
   float ui_scale_;
-  int renderer_width_ = 0, renderer_height_ = 0;
   float renderer_scale_ = 0;
   double pending_wall_s_ = 0;     // wall time since the last render (ImGui's DeltaTime)
   viz::Frame last_frame_;         // the last picture (kept while a new run has no sample yet)

@@ -4,7 +4,7 @@
 #include <chrono>
 
 #include "output/mp4_sink.h"
-#include "render/renderer.h"
+#include "render/offscreen_renderer.h"
 #include "viewer/imgui_lock.h"
 #include "viewer/scene_adapter.h"
 
@@ -78,13 +78,13 @@ void VideoExport::run(scene::SceneSpec spec, std::string path) {
     o.preset = spec.render.preset;
     auto sink = output::makeMp4Sink(path, o);
     // the renderer's text layer uses ImGui: created, drawn and destroyed under the lock
-    std::unique_ptr<render::Renderer> renderer;
+    std::unique_ptr<render::OffscreenRenderer> renderer;
     {
       std::lock_guard lock(imguiLock());
-      renderer = std::make_unique<render::Renderer>(render::RenderOptions{o.width, o.height, spec.render.msaa});
+      renderer = std::make_unique<render::OffscreenRenderer>(render::RenderOptions{o.width, o.height, spec.render.msaa});
     }
     struct Release {
-      std::unique_ptr<render::Renderer>& r;
+      std::unique_ptr<render::OffscreenRenderer>& r;
       ~Release() {
         std::lock_guard lock(imguiLock());
         r.reset();
