@@ -9,6 +9,7 @@
 #include <cmath>
 #include <string>
 
+#include "render/current_imgui.h"
 #include "render/embedded_font.h"
 #include "render/renderer.h"
 
@@ -26,20 +27,6 @@ ImU32 toImColor(const viz::Color& c) {
   auto byte = [](float v) { return static_cast<int>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255)); };
   return IM_COL32(byte(c.r), byte(c.g), byte(c.b), byte(c.a));
 }
-
-// makes an ImGui context current for its lifetime, then the one current before again
-class CurrentImGui {
- public:
-  explicit CurrentImGui(ImGuiContext* ctx) : previous_(ImGui::GetCurrentContext()) {
-    ImGui::SetCurrentContext(ctx);
-  }
-  ~CurrentImGui() { ImGui::SetCurrentContext(previous_); }
-  CurrentImGui(const CurrentImGui&) = delete;
-  CurrentImGui& operator=(const CurrentImGui&) = delete;
-
- private:
-  ImGuiContext* previous_;
-};
 
 // Moves the draw data of a frame that fills `vp` of a larger framebuffer: the backend maps
 // DisplayPos..DisplayPos + DisplaySize onto the whole framebuffer, so a display that starts
