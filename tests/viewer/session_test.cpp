@@ -179,6 +179,23 @@ TEST(Session, DraggingThePicturePansAndTheWheelZoomsAboutTheCursor) {
   EXPECT_EQ(s.spec().view.camera, "fit");
 }
 
+TEST(Session, AResizeRendersAtTheNewSizeAndAHiDpiScaleEnlargesThePanels) {
+  Session s(options("beanie_passive.toml"));
+  ASSERT_TRUE(s.waitForSimulation(60));
+  frames(s, 2);
+  const auto small = s.widget("play");
+  ASSERT_TRUE(small);
+  // a framebuffer twice the window's size with a content scale of 2, as a HiDPI display gives
+  s.handle(Resize{1280, 720, 2});
+  const image::Image& img = frames(s, 2);
+  EXPECT_EQ(img.width, 1280);
+  EXPECT_EQ(img.height, 720);
+  const auto big = s.widget("play");
+  ASSERT_TRUE(big);
+  EXPECT_NEAR((*big)[2], 2 * (*small)[2], 0.25 * (*small)[2]);
+  EXPECT_NEAR((*big)[3], 2 * (*small)[3], 0.25 * (*small)[3]);
+}
+
 TEST(Session, HelpListsTheKeys) {
   const std::string help = controlsHelp();
   for (const char* k : {"Space", "Right / Left", "F", "Tab", "H, F1", "wheel"})
