@@ -302,9 +302,9 @@ void benchView() {
     for (double at : {0.0, 10.0}) {
       const viewer::ViewBenchResult r =
           viewer::benchmarkView(scenes + c.scene, 1280, 720, 300, c.key, c.a, c.b, 9, at);
-      std::printf("view: %-24s 1280x720, panels open: %5.1f frames/s (median %.1f ms); edit of %s at t = %g s "
-                  "to its first frame: median %.0f ms, max %.0f ms\n",
-                  c.scene, r.fps, r.frame_ms_median, c.key, at, r.edit_ms_median, r.edit_ms_max);
+      std::printf("view: %-24s 1280x720, panels open: %5.1f frames/s (median %.1f ms, CPU %.1f ms a frame); "
+                  "edit of %s at t = %g s to its first frame: median %.0f ms, max %.0f ms\n",
+                  c.scene, r.fps, r.frame_ms_median, r.cpu_ms_per_frame, c.key, at, r.edit_ms_median, r.edit_ms_max);
     }
   }
 }

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <vector>
 
 #include "viewer/session.h"
@@ -37,6 +38,7 @@ ViewBenchResult benchmarkView(const std::string& scene, int width, int height, i
   // playing at the scene's pace, panels open
   ViewBenchResult r;
   std::vector<double> per_frame;
+  const std::clock_t cpu0 = std::clock();
   const auto t0 = Clock::now();
   for (int i = 0; i < frames; ++i) {
     const auto f0 = Clock::now();
@@ -45,6 +47,7 @@ ViewBenchResult benchmarkView(const std::string& scene, int width, int height, i
     per_frame.push_back(msSince(f0));
   }
   r.fps = frames / (msSince(t0) / 1000);
+  r.cpu_ms_per_frame = 1000.0 * double(std::clock() - cpu0) / CLOCKS_PER_SEC / frames;
   r.frame_ms_median = median(per_frame);
 
   // edits: from the call to the first frame that shows the new run at the playhead

@@ -7,6 +7,8 @@ namespace ambient::viewer {
 struct ViewBenchResult {
   double fps = 0;                 // frames/s of tick + render with every panel open, playing
   double frame_ms_median = 0;     // per frame, median
+  double cpu_ms_per_frame = 0;    // process CPU time (every thread, llvmpipe's too) per frame:
+                                  // what other load on the machine does not change
   double edit_ms_median = 0;      // an edit to the first frame drawn from the new run, median
   double edit_ms_max = 0;
 };
