@@ -44,10 +44,11 @@ void timeline(Session& session, Playback& pb) {
 }
 
 void exportRow(Session& session) {
-  // files next to the working directory, named by the stem field
-  static char stem[256] = "ambient_view";
+  // files in the working directory, named by the stem field
+  auto& buffer = session.exportStem();
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 10);
-  ImGui::InputText("##stem", stem, sizeof stem);
+  ImGui::InputText("##stem", buffer.data(), buffer.size());
+  const char* stem = buffer.data();
   ImGui::SameLine();
   try {
     if (ImGui::Button("Save PNG")) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 
 #include "image/png.h"
 #include "render/offscreen_renderer.h"
@@ -376,7 +377,7 @@ void Session::saveScene(const std::string& path) const {
   const std::string text = sceneText();
   std::ofstream out(path, std::ios::binary);
   out << text;
-  if (!out) throw render::RenderError("cannot write " + path);
+  if (!out) throw std::runtime_error("cannot write " + path);
 }
 
 void Session::startVideo(const std::string& path) {

@@ -125,6 +125,8 @@ class Session {
   VideoExport& video() { return video_; }
   void startVideo(const std::string& path);
   std::string message() const { return message_; }       // the last export's result
+  // the Playback panel's file name field (without extension), NUL-terminated
+  std::array<char, 256>& exportStem() { return export_stem_; }
   void setMessage(const std::string& m) { message_ = m; }
 
  private:
@@ -191,6 +193,7 @@ class Session {
   bool quit_ = false;
   double render_ms_ = 0;
   std::string message_;
+  std::array<char, 256> export_stem_{"ambient_view"};
 };
 
 }  // namespace ambient::viewer
