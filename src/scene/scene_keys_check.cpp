@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "scene/scene_keys.h"
+#include "scene/system_sections.h"
 
 namespace ambient::scene {
 namespace {
@@ -20,15 +21,20 @@ std::string tablePath(const std::string& section) {
   return section;
 }
 
-const KeyInfo* findKey(const std::string& section, const std::string& key) {
+// the table's keys, then those of systems registered besides the built-in ones
+std::optional<KeyInfo> findKey(const std::string& section, const std::string& key) {
   for (const KeyInfo& k : sceneKeys())
-    if (k.section == section && k.key == key) return &k;
-  return nullptr;
+    if (k.section == section && k.key == key) return k;
+  for (const KeyInfo& k : registeredSystemKeys())
+    if (k.section == section && k.key == key) return k;
+  return std::nullopt;
 }
 
 bool tableHasSection(const std::string& section) {
-  return std::any_of(sceneKeys().begin(), sceneKeys().end(),
-                     [&](const KeyInfo& k) { return k.section == section; });
+  const auto in = [&](const std::vector<KeyInfo>& keys) {
+    return std::any_of(keys.begin(), keys.end(), [&](const KeyInfo& k) { return k.section == section; });
+  };
+  return in(sceneKeys()) || in(registeredSystemKeys());
 }
 
 [[noreturn]] void disagree(const std::string& section, const std::string& key,
@@ -109,7 +115,7 @@ void checkLimits(const KeyInfo& k, const std::string& section, const KeyUse& use
 void checkKeyUse(const std::string& section, const std::string& key, const KeyUse& use) {
   if (section.empty()) return;  // the top level holds sections
   const std::string path = tablePath(section);
-  const KeyInfo* k = findKey(path, key);
+  const std::optional<KeyInfo> k = findKey(path, key);
   if (!k) disagree(path, key, "the key is not in the table");
   if (!typeMatches(k->type, use.type)) disagree(path, key, "type");
   checkDefault(*k, path, use);
@@ -122,9 +128,10 @@ void checkSectionKeys(const std::string& section, const std::vector<std::string>
   if (!tableHasSection(path)) disagree(path, "*", "the section is not in the table");
   for (const std::string& key : asked)
     if (!findKey(path, key)) disagree(path, key, "the key is not in the table");
-  for (const KeyInfo& k : sceneKeys())
-    if (k.section == path && std::find(asked.begin(), asked.end(), k.key) == asked.end())
-      disagree(path, std::string(k.key), "the reader never asks for it");
+  for (const std::vector<KeyInfo>& keys : {sceneKeys(), registeredSystemKeys()})
+    for (const KeyInfo& k : keys)
+      if (k.section == path && std::find(asked.begin(), asked.end(), k.key) == asked.end())
+        disagree(path, std::string(k.key), "the reader never asks for it");
 }
 
 namespace {

@@ -1,6 +1,7 @@
 // View: camera, frame of reference, layers, trails, ghosts, arrows, streamlines.
 #include <algorithm>
 
+#include "scene/system_sections.h"
 #include "viewer/panel_layout.h"
 #include "viewer/panels.h"
 
@@ -18,21 +19,24 @@ void combo(Session& session, const char* label, const std::string& key, const st
   noteItem(session, key);
 }
 
-void layers(Session& session, const scene::ViewSpec& v, bool beanie) {
-  // an empty list means the system's defaults: every layer but ghosts (on with view.ghosts > 0),
+bool has(const std::vector<std::string>& names, const char* name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+void layers(Session& session, const scene::ViewSpec& v, const std::vector<std::string>& all) {
+  // not listed: the system's defaults, every layer but ghosts (on with view.ghosts > 0),
   // streamlines (view.streamlines) and the colour bar (view.arrow_speed_color), as the views say
-  const std::vector<std::string> all = beanie
-      ? std::vector<std::string>{"platform", "trail", "ghosts", "beanie", "overlay"}
-      : std::vector<std::string>{"flow", "streamlines", "trails", "vortices", "body", "path", "colorbar", "overlay"};
-  std::vector<std::string> on = v.layers;
-  if (on.empty())
-    for (const std::string& name : all)
-      if ((name != "ghosts" || v.ghosts > 0) && (name != "streamlines" || v.streamlines) &&
-          (name != "colorbar" || v.arrow_speed_color))
-        on.push_back(name);
+  std::vector<std::string> on;
+  for (const std::string& name : all) {
+    const auto layer = scene::layerNamed(name);
+    const bool shown = v.layers.listed ? layer && v.layers.has(*layer)
+                                       : (name != "ghosts" || v.ghosts > 0) && (name != "streamlines" || v.streamlines) &&
+                                             (name != "colorbar" || v.arrow_speed_color);
+    if (shown) on.push_back(name);
+  }
   bool changed = false;
   for (const std::string& name : all) {
-    bool shown = std::find(on.begin(), on.end(), name) != on.end();
+    bool shown = has(on, name.c_str());
     if (ImGui::Checkbox(name.c_str(), &shown)) {
       changed = true;
       if (shown) on.push_back(name);
@@ -74,22 +78,29 @@ void drawViewPanel(Session& session) {
   placeWindow(session, 10 * s, 10 * s, 300 * s, 300 * s);
   if (ImGui::Begin("View")) {
     const scene::ViewSpec& v = session.spec().view;
-    const bool beanie = session.spec().system == scene::SystemKind::Beanie;
+    // what the system draws decides which options apply (scene/system_sections.h)
+    const scene::SystemSections* system = scene::findSystemSections(session.spec().system);
+    const std::vector<std::string> all = system ? system->layers : std::vector<std::string>{};
+    const char* modes[] = {"fit", "follow", "fixed"};        // scene::CameraMode order
+    const char* frames[] = {"world", "platform", "body"};    // scene::ViewFrame order
     if (ImGui::Button("Fit (F)")) session.fit();
     ImGui::SameLine();
-    combo(session, "camera", "view.camera", v.camera, {"fit", "follow", "fixed"});
-    combo(session, "frame", "view.frame", v.frame, beanie ? std::vector<std::string>{"world", "platform"}
-                                                          : std::vector<std::string>{"world", "body"});
+    combo(session, "camera", "view.camera", modes[static_cast<int>(v.camera.mode)], {"fit", "follow", "fixed"});
+    std::vector<std::string> frame_options = {"world"};
+    if (has(all, "platform")) frame_options.push_back("platform");
+    if (has(all, "body")) frame_options.push_back("body");
+    combo(session, "frame", "view.frame", frames[static_cast<int>(v.frame)], frame_options);
     if (ImGui::TreeNodeEx("layers", ImGuiTreeNodeFlags_DefaultOpen)) {
-      layers(session, v, beanie);
+      layers(session, v, all);
       ImGui::TreePop();
     }
     drag(session, "trail, s (0 = all)", "view.trail", v.trail, 0, 1e6);
     toggle(session, "overlay box", "view.overlay", v.overlay);
-    if (beanie) {
+    if (has(all, "ghosts")) {
       integer(session, "ghosts", "view.ghosts", v.ghosts, 0, 1000);
       drag(session, "ghost interval, s", "view.ghost_interval", v.ghost_interval, 0.01, 1e6);
-    } else {
+    }
+    if (has(all, "flow")) {
       integer(session, "arrows across", "view.arrows_x", v.arrows_x, 0, 400);
       toggle(session, "colour arrows by speed", "view.arrow_speed_color", v.arrow_speed_color);
       toggle(session, "streamlines", "view.streamlines", v.streamlines);

@@ -2,6 +2,7 @@
 #include "viewer/parameters.h"
 
 #include <cmath>
+#include <map>
 #include <utility>
 
 #include "scene/scene_keys.h"
@@ -32,16 +33,16 @@ void add(std::vector<Parameter>& out, const std::string& group, const std::strin
 }
 
 void beanieParameters(const scene::SceneSpec& spec, std::vector<Parameter>& out) {
-  const sim::PlatformParams& pl = spec.beanie.platform;
+  const sim::PlatformParams& pl = spec.beanie().platform;
   add(out, "platform", "platform.M", "M", pl.M);
   add(out, "platform", "platform.amplitude", "A", pl.amplitude);
   add(out, "platform", "platform.omega", "omega", pl.omega, 0.005);
   add(out, "platform", "platform.K", "K", pl.K);
   add(out, "platform", "platform.c", "c", pl.c);
-  for (size_t i = 0; i < spec.beanie.beanies.size(); ++i) {
+  for (size_t i = 0; i < spec.beanie().beanies.size(); ++i) {
     const std::string g = "beanie " + std::to_string(i + 1), k = "beanie." + std::to_string(i + 1) + ".";
-    const sim::BeanieParams& b = spec.beanie.beanies[i];
-    const sim::BeanieStart& s = spec.beanie.starts[i];
+    const sim::BeanieParams& b = spec.beanie().beanies[i];
+    const sim::BeanieStart& s = spec.beanie().starts[i];
     add(out, g, k + "m", "m", b.m);
     add(out, g, k + "B", "B", b.B);
     add(out, g, k + "C", "C", b.C);
@@ -57,27 +58,27 @@ void beanieParameters(const scene::SceneSpec& spec, std::vector<Parameter>& out)
 }
 
 void vortexParameters(const scene::SceneSpec& spec, std::vector<Parameter>& out) {
-  const sim::CylinderParams& b = spec.vortex.body;
+  const sim::CylinderParams& b = spec.vortex().body;
   add(out, "body", "body.R", "R", b.R);
   add(out, "body", "body.m", "m", b.m < 0 ? M_PI * b.R * b.R : b.m);
   add(out, "body", "body.u", "u", b.u);
   add(out, "body", "body.v", "v", b.v);
   add(out, "body", "body.spin", "spin", b.spin);
-  for (size_t i = 0; i < spec.vortex.vortices.size(); ++i) {
+  for (size_t i = 0; i < spec.vortex().vortices.size(); ++i) {
     const std::string g = "vortex " + std::to_string(i + 1), k = "vortex." + std::to_string(i + 1) + ".";
-    const sim::PointVortex& v = spec.vortex.vortices[i];
+    const sim::PointVortex& v = spec.vortex().vortices[i];
     add(out, g, k + "x", "x", v.x);
     add(out, g, k + "y", "y", v.y);
     add(out, g, k + "kappa", "kappa", v.kappa);
   }
-  const sim::NeighbourSpec& n = spec.vortex.neighbour;
+  const sim::NeighbourSpec& n = spec.vortex().neighbour;
   if (n.enabled) {
     add(out, "neighbour", "neighbour.x", "x", n.x);
     add(out, "neighbour", "neighbour.y", "y", n.y);
     add(out, "neighbour", "neighbour.impact_angle", "impact angle", n.impact_angle, 0.002);
     add(out, "neighbour", "neighbour.kappa", "kappa", n.kappa);
   }
-  const sim::EjectionSpec& e = spec.vortex.ejection;
+  const sim::EjectionSpec& e = spec.vortex().ejection;
   if (e.controller != sim::EjectionController::None) {
     add(out, "ejection", "ejection.interval", "interval", e.interval);
     add(out, "ejection", "ejection.gamma", "gamma", e.gamma);
@@ -90,17 +91,19 @@ void vortexParameters(const scene::SceneSpec& spec, std::vector<Parameter>& out)
 }  // namespace
 
 std::vector<Parameter> sceneParameters(const scene::SceneSpec& spec) {
+  // the parameter table of each system, by its [scene] system name
+  using Table = void (*)(const scene::SceneSpec&, std::vector<Parameter>&);
+  static const std::map<std::string, Table> tables = {{"beanie", beanieParameters}, {"vortex", vortexParameters}};
   std::vector<Parameter> out;
-  if (spec.system == scene::SystemKind::Vortex) vortexParameters(spec, out);
-  else beanieParameters(spec, out);
+  if (auto it = tables.find(spec.system); it != tables.end()) it->second(spec, out);
   add(out, "simulate", "simulate.t_end", "t_end", spec.simulate.t_end, 0.1);
   return out;
 }
 
 std::vector<Choice> sceneChoices(const scene::SceneSpec& spec) {
-  if (spec.system == scene::SystemKind::Vortex) return {};
+  if (spec.system != "beanie") return {};
   const std::vector<std::string> drives = {"free", "servo", "holonomic", "accel", "tethered"};
-  return {{"platform", "platform.drive", "drive", drives, static_cast<int>(spec.beanie.platform.drive)}};
+  return {{"platform", "platform.drive", "drive", drives, static_cast<int>(spec.beanie().platform.drive)}};
 }
 
 }  // namespace ambient::viewer

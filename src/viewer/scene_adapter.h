@@ -1,32 +1,25 @@
 #pragma once
-// The session's thin adapter onto the systems: how one run is stepped, what one instant of it
-// keeps (a Sample), and how a picture is built from the history of samples for any sample
-// index in any order. Everything else in the viewer goes through this file, so that a change
-// of the lower layers' interfaces (a system registry, history-based animations) stays here.
+// The session's thin adapter onto the systems: how one run is stepped on the simulation thread,
+// what one instant of it keeps (a Sample), and how a picture is built from the history of
+// samples at any sample in any order (the views draw from (history, t)). One entry per system,
+// by its registered name; everything else in the viewer goes through this file.
 #include <memory>
 #include <string>
 #include <variant>
 #include <vector>
 
-#include "app/timeline.h"  // header only; moves with the orchestration out of app/
 #include "scene/scene_spec.h"
-#include "sim/vortex_system.h"
+#include "study/timeline.h"
 #include "viz/beanie_view.h"
 #include "viz/frame.h"
 #include "viz/vortex_view.h"
 
 namespace ambient::viewer {
 
-using Timeline = app::Timeline;
-
-// one instant of a vortex run
-struct VortexSample {
-  double t = 0;  // s
-  sim::VortexState state;
-};
+using Timeline = study::Timeline;
 
 // one instant of a run, plain data (crosses from the simulation thread to the UI)
-using Sample = std::variant<viz::BeanieSample, VortexSample>;
+using Sample = std::variant<viz::BeanieSample, viz::VortexSample>;
 
 double sampleTime(const Sample& s);
 
@@ -40,44 +33,29 @@ struct RunExtents {
 // One simulation of the scene's system, stepped to increasing times.
 class Stepper {
  public:
-  explicit Stepper(const scene::SceneSpec& spec);
-  ~Stepper();
+  virtual ~Stepper() = default;
   // Advances to t (non-decreasing); false on failure, then error() says when and why.
-  bool advanceTo(double t);
-  Sample sample() const;  // at the last time advanced to
-  std::string error() const;
-  long rhsEvaluations() const;
-
- private:
-  std::unique_ptr<sim::BeanieRun> beanie_;
-  std::unique_ptr<sim::VortexRun> vortex_;
+  virtual bool advanceTo(double t) = 0;
+  virtual Sample sample() const = 0;  // at the last time advanced to
+  virtual std::string error() const = 0;
+  virtual long rhsEvaluations() const = 0;
 };
 
-// Pictures of a run from its history, `width` × `height` px: the frame at sample k shows the
+// Pictures of a run from its history, width × height px: the frame at sample k shows the
 // trails of samples 0..k, exactly what `ambient render --at t` draws at t = sample k's time.
 class Picture {
  public:
-  Picture(const scene::SceneSpec& spec, int width, int height);
-  ~Picture();
-  Picture(const Picture&) = delete;
-  Picture& operator=(const Picture&) = delete;
-
-  // The frame at samples[k] (k < samples.size()). Forward moves replay only the new samples
-  // into the view; a move back starts the view again (a few ms for thousands of samples).
-  viz::Frame frame(const std::vector<Sample>& samples, long k, const RunExtents& extents);
-
-  int width() const { return width_; }
-  int height() const { return height_; }
-
- private:
-  void restart();
-
-  scene::SceneSpec spec_;  // owned: the views keep a reference to it
-  int width_, height_;
-  std::unique_ptr<viz::BeanieView> beanie_;
-  std::unique_ptr<viz::VortexView> vortex_;
-  long recorded_ = 0;  // samples [0, recorded_) are in the view
+  virtual ~Picture() = default;
+  // The frame at samples[k] (k < samples.size()); samples only ever grow between calls.
+  virtual viz::Frame frame(const std::vector<Sample>& samples, long k, const RunExtents& extents) = 0;
+  virtual int width() const = 0;
+  virtual int height() const = 0;
 };
+
+// The stepper and pictures of spec.system. Throw std::runtime_error for a system the viewer
+// has no entry for.
+std::unique_ptr<Stepper> makeStepper(const scene::SceneSpec& spec);
+std::unique_ptr<Picture> makePicture(const scene::SceneSpec& spec, int width, int height);
 
 // The diagnostics columns of a run (the names of `ambient simulate --csv`) and one row of them.
 std::vector<std::string> diagnosticColumns(const scene::SceneSpec& spec);

@@ -222,7 +222,8 @@ std::optional<CameraView> Session::currentCamera() const {
   // a fixed camera from the edits is ahead of the last frame (several drags between frames)
   if (last_frame_.panels.empty()) return std::nullopt;
   const scene::ViewSpec& v = spec_.view;
-  if (v.camera == "fixed" && v.span > 0) return CameraView{v.center_x, v.center_y, v.span};
+  if (v.camera.mode == scene::CameraMode::Fixed && v.camera.span > 0)
+    return CameraView{v.camera.center_x, v.camera.center_y, v.camera.span};
   return cameraOf(last_frame_.panels.front());
 }
 
@@ -303,7 +304,7 @@ const image::Image& Session::render() {
   const auto t0 = Clock::now();
   std::lock_guard lock(imguiLock());
   ensureRenderer();
-  if (!picture_) picture_ = std::make_unique<Picture>(spec_, width_, height_);
+  if (!picture_) picture_ = makePicture(spec_, width_, height_);
 
   // the panels (they may edit the scene, so the picture is built after them)
   ui_->newFrame(width_, height_, pending_wall_s_ > 0 ? pending_wall_s_ : 1.0 / 60);
@@ -314,7 +315,7 @@ const image::Image& Session::render() {
   if (panels_.all) drawPanels(*this);
   ui_->endFrame();
   relayout_ = false;
-  if (!picture_) picture_ = std::make_unique<Picture>(spec_, width_, height_);
+  if (!picture_) picture_ = makePicture(spec_, width_, height_);
 
   long shown = -1;
   viz::Frame frame = pictureFrame(*picture_, shown);
@@ -352,7 +353,7 @@ image::Image Session::sceneFrame() {
   std::lock_guard lock(imguiLock());
   const int w = spec_.render.width, h = spec_.render.height;
   if (!still_picture_ || still_picture_->width() != w || still_picture_->height() != h) {
-    still_picture_ = std::make_unique<Picture>(spec_, w, h);
+    still_picture_ = makePicture(spec_, w, h);
     still_renderer_.reset();  // a new size or msaa
   }
   if (!still_renderer_) still_renderer_ = std::make_unique<render::OffscreenRenderer>(render::RenderOptions{w, h, spec_.render.msaa});

@@ -44,7 +44,8 @@ void SimWorker::run(const Job& job) {
   // the grid `ambient render` samples trails on, up to t_end exactly, so that the history holds
   // the very states a render of the same scene computes
   const Timeline tl = Timeline::of(job.spec);
-  Stepper stepper(job.spec);
+  const std::unique_ptr<Stepper> run = makeStepper(job.spec);
+  Stepper& stepper = *run;
   std::string error;
   for (long k = 0;; ++k) {
     if (latest_.load() != job.generation) break;

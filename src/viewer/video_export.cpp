@@ -59,7 +59,8 @@ void VideoExport::run(scene::SceneSpec spec, std::string path) {
     // the whole run first (the "fit" camera frames all of it), on the render's sample grid
     std::vector<Sample> samples;
     RunExtents extents;
-    Stepper stepper(spec);
+    const std::unique_ptr<Stepper> run = makeStepper(spec);
+    Stepper& stepper = *run;
     for (long k = 0;; ++k) {
       if (cancel_) return finish("cancelled");
       const double t = std::min(tl.sampleTime(k), tl.t_end);
@@ -90,7 +91,7 @@ void VideoExport::run(scene::SceneSpec spec, std::string path) {
         r.reset();
       }
     } release{renderer};
-    Picture picture(spec, o.width, o.height);
+    const std::unique_ptr<Picture> picture = makePicture(spec, o.width, o.height);
     image::Image image;
     const long last = static_cast<long>(samples.size()) - 1;
     for (int i = 0; i < tl.frames; ++i) {
@@ -99,7 +100,7 @@ void VideoExport::run(scene::SceneSpec spec, std::string path) {
         return finish("cancelled");
       }
       const long k = std::min<long>(static_cast<long>(i) * tl.substeps, last);
-      const viz::Frame frame = picture.frame(samples, k, extents);
+      const viz::Frame frame = picture->frame(samples, k, extents);
       {
         std::lock_guard lock(imguiLock());
         renderer->draw(frame, image);

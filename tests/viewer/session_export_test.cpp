@@ -110,8 +110,8 @@ TEST_F(SessionExport, AChangedSceneFileIsReloadedAndABrokenOneKeepsTheLastGoodSc
   };
   rewrite("phi = 1.0", "phi = 0.5");
   EXPECT_TRUE(live.reloadIfChanged());
-  EXPECT_EQ(live.spec().beanie.starts[0].phi, 0.5);
-  EXPECT_EQ(live.spec().view.span, 9);  // the edits stay
+  EXPECT_EQ(live.spec().beanie().starts[0].phi, 0.5);
+  EXPECT_EQ(live.spec().view.camera.span, 9);  // the edits stay
   EXPECT_GT(live.generation(), gen);
   EXPECT_TRUE(live.reloadError().empty());
 
@@ -120,7 +120,7 @@ TEST_F(SessionExport, AChangedSceneFileIsReloadedAndABrokenOneKeepsTheLastGoodSc
   const long good = live.generation();
   EXPECT_TRUE(live.reloadIfChanged());
   EXPECT_NE(live.reloadError().find("phi"), std::string::npos) << live.reloadError();
-  EXPECT_EQ(live.spec().beanie.starts[0].phi, 0.5);
+  EXPECT_EQ(live.spec().beanie().starts[0].phi, 0.5);
   EXPECT_EQ(live.generation(), good);
   frames(live, 3);
 }

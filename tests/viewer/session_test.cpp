@@ -55,7 +55,7 @@ TEST(Session, TypedDriveFrequencyInTheBandRaisesTheMeanSpeed) {
   const image::Image before = frames(s, 1);
 
   ASSERT_TRUE(typeInto(s, "platform.omega", "1.2"));
-  EXPECT_DOUBLE_EQ(s.spec().beanie.platform.omega, 1.2);
+  EXPECT_DOUBLE_EQ(s.spec().beanie().platform.omega, 1.2);
   EXPECT_GT(s.generation(), gen);
   ASSERT_TRUE(s.waitForSimulation(120));
   const double inside = lateMean(s, "xi1");
@@ -83,8 +83,8 @@ TEST(Session, DraggingTheFrequencyFieldIntoTheBandRaisesTheMeanSpeed) {
   moveTo(s, x + 120, y);
   s.handle(MouseButton{0, false});
   frames(s, 2);
-  EXPECT_NEAR(s.spec().beanie.platform.omega, 1.2, 0.02);
-  EXPECT_EQ(s.spec().view.camera, "follow");  // a drag on a panel is no pan of the picture
+  EXPECT_NEAR(s.spec().beanie().platform.omega, 1.2, 0.02);
+  EXPECT_EQ(s.spec().view.camera.mode, scene::CameraMode::Follow);  // a drag on a panel is no pan of the picture
   ASSERT_TRUE(s.waitForSimulation(120));
   const double inside = lateMean(s, "xi1");
   EXPECT_GT(inside, 5 * std::abs(outside)) << "outside " << outside << " inside " << inside;
@@ -135,7 +135,7 @@ TEST(Session, ABadEditIsRefusedWithTheValidatorsMessage) {
   ASSERT_FALSE(expected.empty());
   ASSERT_EQ(s.refusals().count("beanie.1.m"), 1u);
   EXPECT_EQ(s.refusals().at("beanie.1.m"), expected);
-  EXPECT_EQ(s.spec().beanie.beanies[0].m, 1.0);
+  EXPECT_EQ(s.spec().beanie().beanies[0].m, 1.0);
   EXPECT_EQ(s.generation(), gen);
 
   // and the session goes on: it plays, and a good edit is taken
@@ -144,7 +144,7 @@ TEST(Session, ABadEditIsRefusedWithTheValidatorsMessage) {
   EXPECT_GT(s.playback().time(), 0);
   EXPECT_EQ(s.edit("beanie.1.m", "2.0"), std::nullopt);
   EXPECT_EQ(s.refusals().count("beanie.1.m"), 0u);
-  EXPECT_EQ(s.spec().beanie.beanies[0].m, 2.0);
+  EXPECT_EQ(s.spec().beanie().beanies[0].m, 2.0);
 }
 
 TEST(Session, DraggingThePicturePansAndTheWheelZoomsAboutTheCursor) {
@@ -162,7 +162,7 @@ TEST(Session, DraggingThePicturePansAndTheWheelZoomsAboutTheCursor) {
   const double per_px = c0.span / 360;
   EXPECT_NEAR(c1.cx, c0.cx - 100 * per_px, 1e-6 * c0.span);
   EXPECT_NEAR(c1.cy, c0.cy + 50 * per_px, 1e-6 * c0.span);
-  EXPECT_EQ(s.spec().view.camera, "fixed");
+  EXPECT_EQ(s.spec().view.camera.mode, scene::CameraMode::Fixed);
 
   // the world point under the cursor stays under it
   const float x = 500, y = 100;
@@ -176,7 +176,7 @@ TEST(Session, DraggingThePicturePansAndTheWheelZoomsAboutTheCursor) {
   EXPECT_NEAR(c2.cy - (y - 180) * c2.span / 360, wy, 1e-6 * c1.span);
 
   key(s, Key::F);
-  EXPECT_EQ(s.spec().view.camera, "fit");
+  EXPECT_EQ(s.spec().view.camera.mode, scene::CameraMode::Fit);
 }
 
 TEST(Session, AResizeRendersAtTheNewSizeAndAHiDpiScaleEnlargesThePanels) {
