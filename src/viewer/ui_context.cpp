@@ -3,7 +3,7 @@
 
 #include <imgui.h>
 
-#include "render/embedded_font.h"
+#include "font/embedded_font.h"
 
 namespace ambient::viewer {
 namespace {
@@ -43,8 +43,8 @@ UiContext::UiContext(float ui_scale) {
   cfg.FontDataOwnedByAtlas = false;
   cfg.OversampleH = 1;
   cfg.OversampleV = 1;
-  ImFont* font = io.Fonts->AddFontFromMemoryTTF(const_cast<unsigned char*>(render::embeddedFontData()),
-                                                render::embeddedFontSize(), kFontPx * ui_scale, &cfg,
+  ImFont* font = io.Fonts->AddFontFromMemoryTTF(const_cast<unsigned char*>(font::embeddedFontData()),
+                                                font::embeddedFontSize(), kFontPx * ui_scale, &cfg,
                                                 kGlyphRanges);
   if (!font) io.Fonts->AddFontDefault();
   unsigned char* pixels = nullptr;
