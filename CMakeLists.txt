@@ -22,6 +22,8 @@ pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
 include(cmake/warnings.cmake)
+include(cmake/sanitize.cmake)
+include(cmake/fuzz.cmake)
 
 # the layers, lowest first; a layer links only the layers below it
 add_subdirectory(src/sim)
@@ -36,4 +38,7 @@ option(AMBIENT_BUILD_TESTS "Build the tests" ON)
 if(AMBIENT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(AMBIENT_FUZZ)
+  include(tests/fuzz/fuzz.cmake)
 endif()

@@ -7,6 +7,7 @@ ambient_packages=(
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   libimgui-dev libpng-dev libtomlplusplus-dev libcli11-dev libgtest-dev
   fonts-dejavu-core ffmpeg
+  clang libclang-rt-14-dev
 )
 
 ambient_install_deps() {
@@ -22,9 +23,11 @@ ambient_install_deps() {
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 }
 
-# configure and build into build/ (Release), using every core
+# configure and build into DIR (default build/, Release) with any extra cmake options, using
+# every core: ambient_build TOP [DIR [-DOPTION=VALUE...]]
 ambient_build() {
-  local top="$1"
-  cmake -S "$top" -B "$top/build" -DCMAKE_BUILD_TYPE=Release >/dev/null
-  cmake --build "$top/build" -j"$(nproc)"
+  local top="$1" dir="${2:-build}"
+  shift $(($# < 2 ? $# : 2))
+  cmake -S "$top" -B "$top/$dir" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
+  cmake --build "$top/$dir" -j"$(nproc)"
 }

@@ -2,15 +2,18 @@
 // The CLI: parses options, runs a subcommand, maps errors onto exit codes (errors.h).
 #include <CLI/CLI.hpp>
 
+#include <csignal>
 #include <cstdio>
 
 #include "app/allocator.h"
 #include "app/commands.h"
 #include "app/errors.h"
+#include "app/signals.h"
 #include "image/image_error.h"
 #include "output/sink.h"
 #include "render/renderer.h"
 #include "scene/scene_error.h"
+#include "sim/stop.h"
 
 using namespace ambient;
 using namespace ambient::app;
@@ -122,12 +125,16 @@ int main(int argc, char** argv) {
     return code == 0 ? kOk : kBadInput;
   }
 
+  installStopHandlers();  // SIGINT/SIGTERM stop every command cleanly (signals.h)
   try {
     if (c_render->parsed()) return runRender(render);
     if (c_simulate->parsed()) return runSimulate(simulate);
     if (c_sweep->parsed()) return runSweep(sweep);
     if (c_compare->parsed()) return runCompare(compare);
     if (c_bench->parsed()) return runBench(bench);
+  } catch (const sim::Stopped& e) {
+    const char* name = e.signal() == SIGINT ? "SIGINT" : e.signal() == SIGTERM ? "SIGTERM" : "a signal";
+    return fail(128 + e.signal(), std::string("stopped by ") + name + " before the output was complete; nothing written");
   } catch (const scene::SceneError& e) {
     return fail(kBadInput, e.what());
   } catch (const UsageError& e) {

@@ -24,6 +24,7 @@
 #include "output/png_sink.h"
 #include "render/renderer.h"
 #include "scene/load_scene.h"
+#include "sim/stop.h"
 
 namespace ambient::app {
 namespace {
@@ -161,6 +162,8 @@ int renderFrames(const scene::SceneSpec& spec, const RenderArgs& args, OutputKin
       if (kind == OutputKind::Video) yieldToEncoder();
       for (int i = first; i < last && !stopRequested(); ++i)
         if (!queue.push({i, frameAt(i)})) break;
+    } catch (const sim::Stopped&) {
+      // a signal inside the simulation: the frames so far still make a shorter output
     } catch (...) {
       sim_error = std::current_exception();
     }
@@ -254,7 +257,6 @@ int runRender(const RenderArgs& args) {
     spec.render.width = w;
     spec.render.height = h;
   }
-  installStopHandlers();
   if (args.sweep) return renderSweep(doc, spec, args, kind);
   if (kind == OutputKind::Still) {
     if (!args.frames.empty()) throw UsageError("--frames applies to videos and PNG sequences, not a .png still");

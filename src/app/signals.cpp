@@ -1,21 +1,18 @@
-// Signal handling: a flag for the runner, temp-file cleanup on a second signal.
+// Signal handling: the stop request for the loops, temp-file cleanup on a second signal.
 #include "app/signals.h"
 
 #include <csignal>
 #include <unistd.h>
 
-#include <atomic>
-
 #include "image/atomic_file.h"
+#include "sim/stop.h"
 
 namespace ambient::app {
 namespace {
 
-std::atomic<int> g_signal{0};
-
 extern "C" void onStop(int sig) {
   // only async-signal-safe calls here
-  if (g_signal.exchange(sig) != 0) {
+  if (sim::requestStop(sig) != 0) {
     image::removeAllTempFiles();
     _exit(128 + sig);
   }
@@ -31,7 +28,7 @@ void installStopHandlers() {
   sigaction(SIGTERM, &sa, nullptr);
 }
 
-bool stopRequested() { return g_signal.load() != 0; }
-int stopSignal() { return g_signal.load(); }
+bool stopRequested() { return sim::stopRequested(); }
+int stopSignal() { return sim::stopSignal(); }
 
 }  // namespace ambient::app

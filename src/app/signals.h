@@ -1,6 +1,8 @@
 #pragma once
-// SIGINT / SIGTERM during a render: the first asks the runner to stop (it then finalizes a
-// shorter valid output or removes it); a second one removes every temporary file and exits.
+// SIGINT / SIGTERM for every command: the first one requests a stop (sim/stop.h), which every
+// long loop checks, so the command ends within a second with exit 128 + the signal, its
+// temporary files removed (a render finalizes the frames it has as a shorter valid output). A
+// second signal removes every temporary file at once and exits, for anything that is stuck.
 namespace ambient::app {
 
 void installStopHandlers();

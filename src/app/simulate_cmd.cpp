@@ -7,6 +7,7 @@
 #include "app/errors.h"
 #include "app/metric.h"
 #include "app/simulate_tables.h"
+#include "scene/limits.h"
 #include "scene/load_scene.h"
 
 namespace ambient::app {
@@ -38,6 +39,13 @@ int runSimulate(const SimulateArgs& args) {
   if (args.csv.empty()) throw UsageError("simulate needs --csv PATH (or --metric)");
   if (args.every < 0 || !std::isfinite(args.every)) throw UsageError("--every must be > 0");
   const double every = args.every > 0 ? args.every : 0.1;
+  const double rows = spec.simulate.t_end / every + 1;
+  if (rows > scene::kMaxCsvRows) {
+    char text[160];
+    std::snprintf(text, sizeof text, "--every %g over [simulate] t_end = %g s gives %.3g rows, more than the %ld rows ambient writes: use a larger --every",
+                  every, spec.simulate.t_end, rows, scene::kMaxCsvRows);
+    throw UsageError(text);
+  }
   writeTables(spec, every, args.csv, args.vortices_csv, args.ejections_csv);
   return kOk;
 }

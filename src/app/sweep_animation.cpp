@@ -12,6 +12,7 @@
 #include "app/figure_panels.h"
 #include "app/metric.h"
 #include "app/progress.h"
+#include "scene/limits.h"
 #include "sim/parallel.h"
 #include "viz/plot_text.h"
 #include "viz/style.h"
@@ -83,7 +84,13 @@ SweepAnimation::SweepAnimation(const scene::SceneDocument& doc, const std::vecto
     points_.back().render = spec.render;
   }
   const double frames = std::lround(spec.render.sweep_seconds * spec.render.fps);
-  per_value_ = static_cast<int>(std::max(2.0, frames));
+  per_value_ = static_cast<int>(std::max(2.0, frames));  // sweep_seconds·fps <= kMaxFrames (scene)
+  const long total = long(per_value_) * long(points_.size());
+  if (total > scene::kMaxFrames)
+    throw UsageError("--sweep: " + std::to_string(points_.size()) + " sweep values of " +
+                     std::to_string(per_value_) + " frames each ([render] sweep_seconds) make " +
+                     std::to_string(total) + " frames, more than the " +
+                     std::to_string(scene::kMaxFrames) + " frames ambient renders");
   left_w_ = spec.render.width / 2;
   plot_pt_ = kPlotScale * viz::scaleFor(spec.render.height, spec.render.scale).px_per_pt;
 

@@ -102,24 +102,37 @@ void writePng(const Image& image, const std::string& path, PngLevel level) {
   temp.commit();  // throws ImageError naming both paths
 }
 
-Image readPng(const std::string& path) {
+Image decodePng(const uint8_t* data, size_t size, const std::string& name) {
   // the simplified API does the colour-type, bit-depth and palette conversions for us
   png_image info;
   std::memset(&info, 0, sizeof info);
   info.version = PNG_IMAGE_VERSION;
-  if (png_image_begin_read_from_file(&info, path.c_str()) == 0) {
-    const std::string why = info.message;
+  const auto fail = [&](const std::string& why) {
     png_image_free(&info);
-    throw ImageError("cannot read PNG '" + path + "': " + why);
-  }
+    throw ImageError("cannot read PNG '" + name + "': " + why);
+  };
+  if (png_image_begin_read_from_memory(&info, data, size) == 0) fail(info.message);
+  // the header alone decides the allocation: refuse a size no picture of ours has
+  if (info.width > kMaxPngSide || info.height > kMaxPngSide)
+    fail(std::to_string(info.width) + "x" + std::to_string(info.height) +
+         " px is larger than the " + std::to_string(kMaxPngSide) + " px per side ambient reads");
   info.format = PNG_FORMAT_RGBA;
   Image image(static_cast<int>(info.width), static_cast<int>(info.height));
-  if (png_image_finish_read(&info, nullptr, image.rgba.data(), 0, nullptr) == 0) {
-    const std::string why = info.message;
-    png_image_free(&info);
-    throw ImageError("cannot read PNG '" + path + "': " + why);
-  }
+  if (png_image_finish_read(&info, nullptr, image.rgba.data(), 0, nullptr) == 0) fail(info.message);
   return image;
+}
+
+Image readPng(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) throw ImageError("cannot read PNG '" + path + "': " + std::strerror(errno));
+  std::vector<uint8_t> bytes;
+  uint8_t chunk[1 << 16];
+  for (size_t n; (n = std::fread(chunk, 1, sizeof chunk, f)) > 0;)
+    bytes.insert(bytes.end(), chunk, chunk + n);
+  const bool failed = std::ferror(f) != 0;
+  std::fclose(f);
+  if (failed) throw ImageError("cannot read PNG '" + path + "': read error");
+  return decodePng(bytes.data(), bytes.size(), path);
 }
 
 }  // namespace ambient::image

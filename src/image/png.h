@@ -1,5 +1,7 @@
 #pragma once
 // PNG files: writing (atomically, deterministic bytes) and reading (any PNG -> RGBA8).
+#include <cstddef>
+#include <cstdint>
 #include <string>
 
 #include "image/image.h"
@@ -20,7 +22,14 @@ enum class PngLevel {
 void writePng(const Image& image, const std::string& path, PngLevel level = PngLevel::Fast);
 
 // Reads a PNG of any colour type and bit depth, converted to 8-bit straight-alpha RGBA.
-// Throws ImageError naming the path if the file is missing or not a valid PNG.
+// Throws ImageError naming the path if the file is missing, not a valid PNG, or wider or
+// taller than kMaxPngSide (the header alone would decide a huge allocation).
 Image readPng(const std::string& path);
+
+// The same from bytes in memory; `name` is what errors call it (readPng passes the path).
+Image decodePng(const uint8_t* data, size_t size, const std::string& name);
+
+// the largest width or height readPng accepts, px (renders are at most 8192)
+constexpr unsigned kMaxPngSide = 16384;
 
 }  // namespace ambient::image

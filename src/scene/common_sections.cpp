@@ -1,7 +1,10 @@
 // [scene], [simulate], [render], [view]: the sections every system shares.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
+#include "scene/limits.h"
 #include "scene/sections.h"
 
 namespace ambient::scene {
@@ -36,6 +39,38 @@ void readSimulate(Section& top, SceneSpec& spec) {
   s.finish();
 }
 
+namespace {
+
+// "3e+12": a count as a user reads it, without a 20-digit integer
+std::string count(double n) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, n < 1e9 ? "%.0f" : "%.3g", n);
+  return buf;
+}
+
+// the video's frames (duration, or t_end when duration is 0, times fps), and a --sweep value's
+// frames (sweep_seconds times fps), within kMaxFrames
+void checkFrameCount(Section& s, const SceneSpec& spec) {
+  const RenderSpec& r = spec.render;
+  const double seconds = r.duration > 0 ? r.duration : spec.simulate.t_end;
+  const double frames = seconds * r.fps + 1;
+  const std::string limit = std::to_string(kMaxFrames) + " frames ambient renders";
+  if (frames > kMaxFrames) {
+    if (r.duration > 0)
+      s.fail("duration", "'duration' in [render] is " + count(r.duration) + " s: " + count(frames) +
+                             " frames at " + count(r.fps) + " fps, more than the " + limit);
+    s.fail("duration", "[simulate] t_end = " + count(seconds) + " s plays as " + count(frames) +
+                           " frames at " + count(r.fps) + " fps, more than the " + limit +
+                           ": set 'duration' in [render] (s of video)");
+  }
+  if (r.sweep_seconds * r.fps > kMaxFrames)
+    s.fail("sweep_seconds", "'sweep_seconds' in [render] is " + count(r.sweep_seconds) + " s: " +
+                                count(r.sweep_seconds * r.fps) + " frames per sweep value at " +
+                                count(r.fps) + " fps, more than the " + limit);
+}
+
+}  // namespace
+
 void readRender(Section& top, SceneSpec& spec) {
   Section s = top.table("render");
   RenderSpec& r = spec.render;
@@ -53,6 +88,7 @@ void readRender(Section& top, SceneSpec& spec) {
   r.png = s.choice("png", r.png, {"fast", "small"});
   r.scale = s.number("scale", r.scale, Range::Positive);
   r.sweep_seconds = s.number("sweep_seconds", r.sweep_seconds, Range::Positive);
+  checkFrameCount(s, spec);
   s.finish();
 }
 

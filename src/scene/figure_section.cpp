@@ -1,6 +1,7 @@
 // [figure] and its [[figure.panel]]s: plots and snapshots composed into one still.
 #include <cmath>
 
+#include "scene/limits.h"
 #include "scene/sections.h"
 
 namespace ambient::scene {
@@ -26,6 +27,9 @@ void readPanel(Section& s, const SceneSpec& spec, PanelSpec& p) {
   p.set = s.texts("set");
   p.family = s.text("family", "");
   p.values = s.numbers("values");
+  if (p.values.size() > kMaxFamilyRuns)
+    s.fail("values", "'values' has " + std::to_string(p.values.size()) + " entries, more than the " +
+                         std::to_string(kMaxFamilyRuns) + " runs a panel's family may have");
   if (!p.family.empty() && p.values.empty())
     s.fail("family", "'family' needs 'values' = [...] (one run per value)");
   p.marks = s.texts("marks");

@@ -1,6 +1,8 @@
 // Scene files: parse with toml++, apply --set overrides, dispatch to the section readers.
 #include "scene/load_scene.h"
 
+#include <charconv>
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 
@@ -40,6 +42,13 @@ bool isIndex(const std::string& s) {
   return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
 }
 
+// a [[array]] number; one too long for size_t counts as past the end (no std::stoul throw)
+size_t parseIndex(const std::string& digits) {
+  size_t idx = 0;
+  const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), idx);
+  return error == std::errc() && end == digits.data() + digits.size() ? idx : SIZE_MAX;
+}
+
 // puts one override into the document; returns its dotted key for error locations
 std::string applyOverride(toml::table& root, const std::string& option) {
   const std::string where = "--set " + option;
@@ -60,10 +69,10 @@ std::string applyOverride(toml::table& root, const std::string& option) {
       if (i + 2 >= parts.size() || !isIndex(parts[i + 1]))
         throw SceneError(where + ": [[" + p + "]] is a list: give its number, e.g. " + p +
                          ".1." + parts.back());
-      const size_t idx = std::stoul(parts[++i]);
+      const size_t idx = parseIndex(parts[++i]);
       toml::array& a = *n->as_array();
       if (idx < 1 || idx > a.size())
-        throw SceneError(where + ": there is no [[" + p + "]] " + std::to_string(idx) +
+        throw SceneError(where + ": there is no [[" + p + "]] " + parts[i] +
                          " (the scene has " + std::to_string(a.size()) + ")");
       t = a.get(idx - 1)->as_table();
       dotted += (dotted.empty() ? "" : ".") + p + "." + parts[i];
@@ -84,17 +93,30 @@ std::string applyOverride(toml::table& root, const std::string& option) {
 
 }  // namespace
 
-SceneDocument::SceneDocument(const std::string& path) : impl_(std::make_unique<Impl>()) {
+SceneDocument::SceneDocument() : impl_(std::make_unique<Impl>()) {}
+
+SceneDocument::SceneDocument(const std::string& path) : SceneDocument() {
   impl_->path = path;
   std::ifstream in(path, std::ios::binary);
   if (!in) throw SceneError(path + ": cannot open scene file");
   std::stringstream text;
   text << in.rdbuf();
+  parse(text.str());
+}
+
+SceneDocument SceneDocument::fromText(const std::string& path, const std::string& text) {
+  SceneDocument doc;
+  doc.impl_->path = path;
+  doc.parse(text);
+  return doc;
+}
+
+void SceneDocument::parse(const std::string& text) {
   try {
-    impl_->root = toml::parse(text.str(), path);
+    impl_->root = toml::parse(text, impl_->path);
   } catch (const toml::parse_error& e) {
     std::ostringstream s;
-    s << path << ":" << e.source().begin.line << ":" << e.source().begin.column << ": "
+    s << impl_->path << ":" << e.source().begin.line << ":" << e.source().begin.column << ": "
       << e.description();
     throw SceneError(s.str());
   }

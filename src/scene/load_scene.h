@@ -14,6 +14,8 @@ class SceneDocument {
  public:
   // Parses `path`. Throws SceneError ("path:line:col: ...") for unreadable or invalid TOML.
   explicit SceneDocument(const std::string& path);
+  // Parses `text` as the contents of a file named `path` (errors name it): tests, fuzzing.
+  static SceneDocument fromText(const std::string& path, const std::string& text);
   ~SceneDocument();
   SceneDocument(SceneDocument&&) noexcept;
 
@@ -25,6 +27,8 @@ class SceneDocument {
   const std::string& path() const;
 
  private:
+  SceneDocument();
+  void parse(const std::string& text);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -1,17 +1,25 @@
 // [sweep]: one parameter stepped over values, a metric per point (thesis Figs 3.5, 3.6, 4.3).
 #include <cmath>
+#include <string>
 
+#include "scene/limits.h"
 #include "scene/sections.h"
 
 namespace ambient::scene {
 namespace {
 
+std::string tooManyPoints(const std::string& key, double n) {
+  return "'" + key + "' in [sweep] has " + (n < 1e9 ? std::to_string(long(n)) : std::string("over 1e9")) +
+         " points, more than the " + std::to_string(kMaxSweepPoints) + " a sweep may have (each is a whole run)";
+}
+
 // numpy-style linspace / logspace (base-10 exponents), end points included
 std::vector<double> spaced(Section& s, const std::string& key, bool log) {
   const std::vector<double> v = s.numbers(key, 3, 3);
   const double n = v[2];
-  if (n < 1 || n != std::floor(n) || n > 1e6)
+  if (n < 1 || n != std::floor(n))
     s.fail(key, "the third entry of '" + key + "' is the number of points: a whole number >= 1");
+  if (n > kMaxSweepPoints) s.fail(key, tooManyPoints(key, n));
   std::vector<double> out;
   const int count = static_cast<int>(n);
   for (int i = 0; i < count; ++i) {
@@ -41,6 +49,7 @@ void readSweep(Section& top, SceneSpec& spec) {
   if (s.has("linspace")) w.values = spaced(s, "linspace", false);
   else if (s.has("logspace")) w.values = spaced(s, "logspace", true);
   else w.values = s.numbers("values", 1);
+  if (w.values.size() > kMaxSweepPoints) s.fail("values", tooManyPoints("values", double(w.values.size())));
 
   // the metric and its options
   w.metric = s.choice("metric", w.metric, {"mean_forward_speed", "asymptotic_headings"});

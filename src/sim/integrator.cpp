@@ -1,5 +1,6 @@
 // Dormand–Prince 5(4) with PI step control and the DOPRI5 4th-order dense output.
 #include "sim/integrator.h"
+#include "sim/stop.h"
 
 #include <algorithm>
 #include <cmath>
@@ -184,8 +185,10 @@ void DormandPrince::evalDense(double t, Eigen::VectorXd& out) const {
 
 bool DormandPrince::advanceTo(double t_target, Eigen::VectorXd& y_out, bool hard_stop) {
   if (!status_.ok) return false;
-  // step until the last step covers the target
+  // step until the last step covers the target, stopping between steps on a signal (stop.h)
+  throwIfStopRequested();
   while (t_ < t_target) {
+    throwIfStopRequested();
     const double remaining = t_target - t_;
     const double limit = hard_stop ? remaining : std::numeric_limits<double>::infinity();
     // avoid a sliver of a step just before a hard stop

@@ -3,8 +3,9 @@
 //
 // Samples land at exact times: advanceTo(t) steps until the step interval covers t and then
 // evaluates the 4th-order continuous extension there, so frame i is at t0 + i·Δt, never "the
-// nearest step". The integrator never throws mid-run: a non-finite state, a step-size underflow
-// or too many steps stops it, and status() says when and why.
+// nearest step". The integrator never fails by throwing: a non-finite state, a step-size
+// underflow or too many steps stops it, and status() says when and why. The one exception is a
+// stop request (sim/stop.h): advanceTo throws Stopped between two steps.
 #include <Eigen/Core>
 #include <functional>
 #include <limits>

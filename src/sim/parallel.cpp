@@ -1,5 +1,6 @@
 // parallelFor: a shared atomic counter over std::thread workers.
 #include "sim/parallel.h"
+#include "sim/stop.h"
 
 #include <algorithm>
 #include <atomic>
@@ -29,6 +30,7 @@ void parallelFor(int n, int jobs, const std::function<void(int)>& fn,
       const int i = next.fetch_add(1);
       if (i >= n || failed.load()) return;
       try {
+        throwIfStopRequested();  // a signal: no new index starts (stop.h)
         fn(i);
         std::lock_guard<std::mutex> lock(mutex);
         ++done;

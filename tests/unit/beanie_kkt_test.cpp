@@ -25,12 +25,15 @@ BeanieSystemSpec unitySpec() {
 }  // namespace
 
 // Eigen allocates with std::malloc, not operator new, so count malloc itself (glibc lets an
-// executable replace it; __libc_malloc is the real allocator)
+// executable replace it; __libc_malloc is the real allocator). Under the sanitizers ASan owns
+// malloc and a second replacement crashes at start, so the counting test is skipped there.
+#ifndef AMBIENT_SANITIZE
 extern "C" void* __libc_malloc(std::size_t n);
 extern "C" void* malloc(std::size_t n) {
   ++g_allocations;
   return __libc_malloc(n);
 }
+#endif
 
 TEST(BeanieKkt, PublicReferenceValues) {
   const BeanieSystem sys(unitySpec());
@@ -83,6 +86,9 @@ TEST(BeanieKkt, ReducedConstantsForUnity) {
 }
 
 TEST(BeanieKkt, RhsDoesNotAllocate) {
+#ifdef AMBIENT_SANITIZE
+  GTEST_SKIP() << "counts allocations by replacing malloc, which AddressSanitizer owns";
+#endif
   for (PlatformDrive drive : {PlatformDrive::Free, PlatformDrive::Servo, PlatformDrive::Holonomic,
                               PlatformDrive::Accel, PlatformDrive::Tethered}) {
     BeanieSystemSpec spec = unitySpec();

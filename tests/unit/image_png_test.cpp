@@ -164,3 +164,65 @@ TEST_F(PngTest, TempFileCommitDiscardAndSignalCleanup) {
   EXPECT_EQ(ambient::image::liveTempFileCount(), 0);
   EXPECT_EQ(entries(), 1);
 }
+
+namespace {
+
+// CRC-32 of a PNG chunk's type and data (the PNG specification's polynomial)
+uint32_t pngCrc(const std::string& bytes) {
+  uint32_t c = 0xffffffffu;
+  for (unsigned char b : bytes) {
+    c ^= b;
+    for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xedb88320u & (0u - (c & 1u)));
+  }
+  return c ^ 0xffffffffu;
+}
+
+std::string bigEndian(uint32_t v) {
+  return {char(v >> 24), char(v >> 16), char(v >> 8), char(v)};
+}
+
+// one chunk: length, type and data, CRC
+std::string chunk(const std::string& type, const std::string& data) {
+  const std::string body = type + data;
+  return bigEndian(uint32_t(data.size())) + body + bigEndian(pngCrc(body));
+}
+
+// a PNG claiming width x height (8-bit RGBA) whose image data is a truncated zlib stream
+std::string pngHeader(uint32_t width, uint32_t height) {
+  return std::string("\x89PNG\r\n\x1a\n", 8) +
+         chunk("IHDR", bigEndian(width) + bigEndian(height) + std::string("\x08\x06\0\0\0", 5)) +
+         chunk("IDAT", "\x78\x9c") + chunk("IEND", "");
+}
+
+}  // namespace
+
+TEST_F(PngTest, HugeHeaderIsRefusedBeforeAllocating) {
+  // 1e6 x 1e6 px would be 4 TB of RGBA; libpng itself accepts up to 1e6 per side
+  for (const auto& [w, h] : {std::pair{1'000'000u, 1'000'000u}, std::pair{16385u, 1u}}) {
+    std::ofstream(file("huge.png"), std::ios::binary) << pngHeader(w, h);
+    try {
+      readPng(file("huge.png"));
+      FAIL() << "expected ImageError for " << w << "x" << h;
+    } catch (const ImageError& e) {
+      EXPECT_NE(std::string(e.what()).find("larger than the 16384 px"), std::string::npos) << e.what();
+    }
+  }
+  // at the limit the header passes and the missing image data is the error
+  std::ofstream(file("edge.png"), std::ios::binary) << pngHeader(16384, 1);
+  try {
+    readPng(file("edge.png"));
+    FAIL() << "expected ImageError for a header without data";
+  } catch (const ImageError& e) {
+    EXPECT_EQ(std::string(e.what()).find("larger than"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(PngTest, DecodeFromMemoryMatchesTheFile) {
+  const Image im = randomImage(7, 5, 3, false);
+  writePng(im, file("m.png"));
+  const std::string bytes = bytesOf(file("m.png"));
+  const Image back = ambient::image::decodePng(reinterpret_cast<const uint8_t*>(bytes.data()),
+                                               bytes.size(), "memory");
+  EXPECT_EQ(back.rgba, im.rgba);
+  EXPECT_THROW(ambient::image::decodePng(nullptr, 0, "empty"), ImageError);
+}

@@ -281,6 +281,14 @@ TEST_F(SceneErrorsTest, SetBeanieIndexOutOfRange) {
   EXPECT_TRUE(has(e, "beanie.1.m"));
 }
 
+// an index too long for any integer is past the end like any other (it once escaped as
+// std::out_of_range from std::stoul instead of a SceneError)
+TEST_F(SceneErrorsTest, SetHugeBeanieIndex) {
+  const std::string e = error(kGood, {"beanie.99999999999999999999999.m=1"});
+  EXPECT_EQ(e.rfind("--set beanie.99999999999999999999999.m=1: ", 0), 0u) << e;
+  EXPECT_TRUE(has(e, "no [[beanie]] 99999999999999999999999 (the scene has 2)"));
+}
+
 TEST_F(SceneErrorsTest, SetUnknownKeySuggests) {
   const std::string e = error(kGood, {"platform.omgea=2"});
   EXPECT_EQ(e.rfind("--set platform.omgea=2: ", 0), 0u) << e;
@@ -326,6 +334,27 @@ TEST_F(SceneErrorsTest, SetIndexIntoMissingArray) {
   const std::string e = error("[scene]\nsystem = \"vortex\"\n", {"vortex.1.x=2"});
   EXPECT_EQ(e.rfind("--set vortex.1.x=2: ", 0), 0u) << e;
   EXPECT_TRUE(has(e, "no [[vortex]] 1"));
+}
+
+// sizes that multiply are refused at their key, naming the limit (scene/limits.h)
+TEST_F(SceneErrorsTest, FrameCountLimit) {
+  std::string e = error(kGood, {"render.duration=99999999999"});
+  EXPECT_EQ(e.rfind("--set render.duration=99999999999: ", 0), 0u) << e;
+  EXPECT_TRUE(has(e, "3e+12 frames at 30 fps, more than the 100000 frames ambient renders"));
+  // the limit itself passes: 3333 s at 30 fps is 99991 frames
+  std::ofstream(file("ok.toml")) << kGood;
+  EXPECT_NO_THROW(loadScene(file("ok.toml"), {"render.duration=3333"}));
+  e = error(kGood, {"render.fps=240", "simulate.t_end=1000"});
+  EXPECT_TRUE(has(e, "[simulate] t_end = 1000 s plays as 240001 frames at 240 fps")) << e;
+  EXPECT_TRUE(has(e, "set 'duration' in [render]")) << e;
+}
+
+TEST_F(SceneErrorsTest, SweepPointLimit) {
+  const std::string sweep = std::string(kGood) + "[sweep]\nparameter = \"platform.M\"\n";
+  std::string e = error(sweep + "linspace = [1, 2, 10001]\n");
+  EXPECT_TRUE(has(e, "'linspace' in [sweep] has 10001 points, more than the 10000 a sweep may have"));
+  e = error(sweep + "logspace = [0, 1, 1e300]\n");
+  EXPECT_TRUE(has(e, "has over 1e9 points")) << e;
 }
 
 // suggestions: typos and long forms of short keys, never an unrelated key

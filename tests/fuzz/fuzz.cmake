@@ -1,0 +1,15 @@
+# libFuzzer targets (AMBIENT_FUZZ=ON, clang++): one line per target,
+#   ambient_fuzz(NAME source.cpp libraries...)
+# builds fuzz_NAME from tests/fuzz/source.cpp; its seeds live in tests/fuzz/corpus/NAME/ and any
+# input that once crashed it in tests/fuzz/regressions/NAME/ (replayed by fuzz_regression_test).
+# Run one with scripts/fuzz NAME SECONDS; see docs/testing.md, "Fuzzing".
+set(ambient_fuzz_dir ${CMAKE_CURRENT_LIST_DIR})
+function(ambient_fuzz name source)
+  add_executable(fuzz_${name} ${ambient_fuzz_dir}/${source})
+  target_include_directories(fuzz_${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${ambient_fuzz_dir})
+  target_link_libraries(fuzz_${name} PRIVATE ${ARGN})
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+endfunction()
+
+ambient_fuzz(scene scene_fuzz.cpp ambient_scene)
+ambient_fuzz(png png_fuzz.cpp ambient_image)

@@ -1,0 +1,89 @@
+// Every input the fuzz targets once crashed on (tests/fuzz/regressions/) and every seed
+// (tests/fuzz/corpus/) run through the targets' own bodies: each ends in a valid result or the
+// clean error (SceneError, ImageError), never another exception or a crash. See
+// docs/testing.md, "Fuzzing".
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include "fuzz/png_input.h"
+#include "fuzz/scene_input.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kFuzz = fs::path(AMBIENT_SOURCE_DIR) / "tests" / "fuzz";
+
+std::string bytesOf(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// the files of corpus/TARGET and regressions/TARGET
+std::vector<fs::path> inputsOf(const std::string& target) {
+  std::vector<fs::path> files;
+  for (const char* kind : {"corpus", "regressions"}) {
+    const fs::path dir = kFuzz / kind / target;
+    if (!fs::is_directory(dir)) continue;
+    for (const auto& entry : fs::directory_iterator(dir))
+      if (entry.is_regular_file()) files.push_back(entry.path());
+  }
+  return files;
+}
+
+}  // namespace
+
+TEST(FuzzRegressions, SceneInputsLoadOrFailCleanly) {
+  const std::vector<fs::path> files = inputsOf("scene");
+  ASSERT_GE(files.size(), 3u) << "the committed scene seeds are missing";
+  for (const fs::path& f : files)
+    EXPECT_NO_THROW(ambient::fuzz::loadSceneInput(bytesOf(f))) << f;
+}
+
+TEST(FuzzRegressions, PngInputsDecodeOrFailCleanly) {
+  const std::vector<fs::path> files = inputsOf("png");
+  ASSERT_GE(files.size(), 5u) << "the committed PNG seeds are missing";
+  for (const fs::path& f : files) {
+    const std::string bytes = bytesOf(f);
+    EXPECT_NO_THROW(ambient::fuzz::decodePngInput(reinterpret_cast<const uint8_t*>(bytes.data()),
+                                                   bytes.size()))
+        << f;
+  }
+}
+
+// the seeds mean what they say: their "#set" lines are overrides that take effect
+TEST(FuzzRegressions, SceneSeedOverridesApply) {
+  const std::string text = bytesOf(kFuzz / "corpus" / "scene" / "overrides_beanie.toml");
+  const ambient::fuzz::SceneInput in = ambient::fuzz::splitSceneInput(text);
+  ASSERT_EQ(in.overrides.size(), 3u);
+  EXPECT_EQ(in.overrides[0], "platform.M=2.5");
+  const auto spec = ambient::scene::SceneDocument::fromText("seed.toml", in.toml).spec(in.overrides);
+  EXPECT_EQ(spec.beanie.platform.M, 2.5);
+  EXPECT_EQ(spec.render.duration, 3.0);
+  // the failing seed fails as a SceneError naming the first bad option
+  const ambient::fuzz::SceneInput bad =
+      ambient::fuzz::splitSceneInput(bytesOf(kFuzz / "corpus" / "scene" / "overrides_bad.toml"));
+  try {
+    (void)ambient::scene::SceneDocument::fromText("bad.toml", bad.toml).spec(bad.overrides);
+    FAIL() << "expected a SceneError";
+  } catch (const ambient::scene::SceneError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("--set M=2: ", 0), 0u) << e.what();
+  }
+}
+
+// the PNG seeds cover the colour types and depths libpng converts (each decodes to RGBA)
+TEST(FuzzRegressions, PngSeedsDecode) {
+  for (const char* name : {"gray1.png", "gray16.png", "grayalpha8.png", "palette.png", "rgb8.png",
+                           "rgba16.png", "interlaced_rgb16.png"}) {
+    const std::string bytes = bytesOf(kFuzz / "corpus" / "png" / name);
+    const auto im = ambient::image::decodePng(reinterpret_cast<const uint8_t*>(bytes.data()),
+                                              bytes.size(), name);
+    EXPECT_FALSE(im.empty()) << name;
+    EXPECT_EQ(im.rgba.size(), size_t(im.width) * im.height * 4) << name;
+  }
+}
