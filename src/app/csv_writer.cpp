@@ -31,6 +31,16 @@ void CsvWriter::rowText(const std::vector<std::string>& cells) {
     std::fputs(cells[i].c_str(), file_);
     std::fputc(i + 1 < cells.size() ? ',' : '\n', file_);
   }
+  // a full disk stops the run at once (the buffered stream fails at its next flush), not after
+  // the whole simulation; the temporary file goes with this object
+  if (std::ferror(file_)) fail();
+}
+
+void CsvWriter::fail() {
+  const std::string why = std::strerror(errno);
+  std::fclose(file_);
+  file_ = nullptr;
+  throw OutputError("writing " + temp_.finalPath() + " failed: " + why);
 }
 
 void CsvWriter::row(const std::vector<double>& values) {
@@ -41,10 +51,10 @@ void CsvWriter::row(const std::vector<double>& values) {
 }
 
 void CsvWriter::commit() {
-  const bool ok = std::fflush(file_) == 0 && !std::ferror(file_);
-  std::fclose(file_);
+  if (std::fflush(file_) != 0 || std::ferror(file_)) fail();
+  const bool closed = std::fclose(file_) == 0;
   file_ = nullptr;
-  if (!ok) throw UsageError("writing " + temp_.finalPath() + " failed: " + std::strerror(errno));
+  if (!closed) throw OutputError("writing " + temp_.finalPath() + " failed: " + std::strerror(errno));
   temp_.commit();
 }
 

@@ -19,8 +19,11 @@ class CsvWriter {
   void row(const std::vector<double>& values);   // %.10g each
   void rowText(const std::vector<std::string>& cells);
   void commit();                                 // flush, close, rename into place
+  // rows and commit throw OutputError naming the path when a write fails (a full disk)
 
  private:
+  [[noreturn]] void fail();  // closes the file, throws OutputError with errno's reason
+
   image::TempFile temp_;
   std::FILE* file_ = nullptr;
   size_t columns_;

@@ -21,6 +21,12 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Writing an output file failed part-way (a full disk, an I/O error): exit 4.
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 // The simulation stopped (non-finite state, vortex inside the body...): says when and why.
 class SimulationError : public std::runtime_error {
  public:

@@ -139,6 +139,8 @@ int main(int argc, char** argv) {
     return fail(kBadInput, e.what());
   } catch (const UsageError& e) {
     return fail(kBadInput, e.what());
+  } catch (const OutputError& e) {
+    return fail(kOutputFailed, e.what());
   } catch (const SimulationError& e) {
     return fail(kSimulationFailed, e.what());
   } catch (const image::ImageError& e) {

@@ -95,8 +95,10 @@ void writePng(const Image& image, const std::string& path, PngLevel level) {
   }
   char message[kMessageSize] = "";
   const bool ok = writeRows(file, image, rows.data(), level, everyAlphaOpaque(image), message);
+  // libpng says only "Write Error"; the stream's errno says why (a full disk)
+  const std::string why = std::ferror(file) ? std::string(": ") + std::strerror(errno) : "";
   const bool closed = std::fclose(file) == 0;
-  if (!ok) throw ImageError("cannot write '" + path + "': " + message);
+  if (!ok) throw ImageError("cannot write '" + path + "': " + message + why);
   if (!closed) throw ImageError("cannot write '" + path + "': " + std::strerror(errno));
 
   temp.commit();  // throws ImageError naming both paths

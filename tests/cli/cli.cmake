@@ -18,6 +18,7 @@ ambient_cli(render_outputs render_outputs.sh)
 ambient_cli(compare_images compare_images.sh)
 ambient_cli(sweep_animation sweep_animation.sh)
 ambient_cli(limits limits.sh)
+ambient_cli(faults faults.sh)
 # a signal during a long render: SIGNAL, how many in a row, output kind
 ambient_cli(sigint_mp4 interrupt.sh INT 1 mp4)
 ambient_cli(sigterm_mp4 interrupt.sh TERM 1 mp4)
