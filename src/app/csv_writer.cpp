@@ -18,7 +18,7 @@ std::string formatNumber(double x) {
 CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& header)
     : temp_((makeParentDirectories(path), path)), columns_(header.size()) {
   file_ = std::fopen(temp_.path().c_str(), "w");
-  if (!file_) throw UsageError("cannot write " + path + ": " + std::strerror(errno));
+  if (!file_) throw OutputError("cannot write " + path + ": " + std::strerror(errno));
   rowText(header);
 }
 

@@ -12,7 +12,7 @@ namespace ambient::app {
 
 class CsvWriter {
  public:
-  // Opens a temporary file beside `path` and writes the header row. Throws UsageError if the
+  // Opens a temporary file beside `path` and writes the header row. Throws OutputError if the
   // directory is not writable.
   CsvWriter(const std::string& path, const std::vector<std::string>& header);
   ~CsvWriter();

@@ -68,7 +68,7 @@ for pair in ro-mp4:out.mp4 ro-png:out.png ro-frames:frames/; do
   contains "$name" "$name.err" "Read-only file system"
 done
 on_disk ro-csv ro "$AMBIENT" simulate "$SCENE" --csv out.csv
-expect_failure ro-csv 2 "cannot write out.csv: Read-only file system"
+expect_failure ro-csv 4 "cannot write out.csv: Read-only file system"
 
 # a scene and outputs on paths with spaces and non-ASCII letters
 mkdir -p "scènes à tester"
