@@ -87,3 +87,13 @@ TEST(FuzzRegressions, PngSeedsDecode) {
     EXPECT_EQ(im.rgba.size(), size_t(im.width) * im.height * 4) << name;
   }
 }
+
+// the CRC repair gives a mutated chunk a valid CRC, so libpng parses it instead of refusing it
+TEST(FuzzRegressions, PngCrcRepairMakesAMutatedFileReadable) {
+  std::string bytes = bytesOf(kFuzz / "corpus" / "png" / "rgb8.png");
+  const auto* data = reinterpret_cast<const uint8_t*>(bytes.data());
+  bytes[29] ^= 0x55;  // the IHDR chunk's CRC (bytes 29-32) broken: libpng refuses the file
+  EXPECT_THROW(ambient::image::decodePng(data, bytes.size(), "broken"), ambient::image::ImageError);
+  const std::vector<uint8_t> fixed = ambient::fuzz::withChunkCrcsFixed(data, bytes.size());
+  EXPECT_EQ(ambient::image::decodePng(fixed.data(), fixed.size(), "fixed").width, 5);
+}
