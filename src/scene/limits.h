@@ -11,6 +11,11 @@ constexpr long kMaxFrames = 100'000;
 constexpr long kMaxSweepPoints = 10'000;
 // runs of one figure panel's family ('values')
 constexpr long kMaxFamilyRuns = 1'000;
+// point vortices: each step costs (vortices)² interactions, so a few thousand keep a step (and
+// so the reaction to a stop request) well under a second: initial [[vortex]] entries, and
+// ejections (count, or schedule entries), each of which adds a pair
+constexpr long kMaxInitialVortices = 2'000;
+constexpr int kMaxEjections = 2'000;
 // rows of one `ambient simulate` table (about 2 GB of CSV for a two-beanie scene)
 constexpr long kMaxCsvRows = 10'000'000;
 

@@ -1,6 +1,8 @@
 // [body], [[vortex]], [ejection], [neighbour]: the cylinder in an ideal fluid (thesis Ch. 5).
 #include <cmath>
+#include <string>
 
+#include "scene/limits.h"
 #include "scene/sections.h"
 
 namespace ambient::scene {
@@ -34,6 +36,10 @@ void readVortices(Section& top, const sim::CylinderParams& b, std::vector<sim::P
     s.finish();
     out.push_back(v);
   }
+  if (out.size() > size_t(kMaxInitialVortices))
+    throw SceneError(top.where("vortex") + ": " + std::to_string(out.size()) +
+                     " [[vortex]] entries, more than the " + std::to_string(kMaxInitialVortices) +
+                     " a scene may start with");
 }
 
 sim::EjectionController controllerFrom(const std::string& name) {
@@ -57,6 +63,9 @@ void readSchedule(Section& s, sim::EjectionSpec& e) {
     e.schedule.push_back(j);
   }
   if (e.schedule.empty()) s.fail("schedule", "controller = \"schedule\" needs schedule = [{t, gamma, alpha}, ...]");
+  if (e.schedule.size() > size_t(kMaxEjections))
+    s.fail("schedule", "'schedule' in [ejection] has " + std::to_string(e.schedule.size()) +
+                           " ejections, more than the " + std::to_string(kMaxEjections) + " a run may have");
 }
 
 void readEjection(Section& top, sim::EjectionSpec& e) {
@@ -65,7 +74,7 @@ void readEjection(Section& top, sim::EjectionSpec& e) {
   e.controller = controllerFrom(s.choice("controller", "fixed", {"none", "fixed", "schedule", "pd", "vector_pd"}));
   e.interval = s.number("interval", e.interval, Range::Positive);
   e.first = s.number("first", e.interval, Range::NonNegative);
-  e.count = s.integer("count", 1, 0, 100000);
+  e.count = s.integer("count", 1, 0, kMaxEjections);
   e.delta_alpha = s.number("delta_alpha", e.delta_alpha, Range::Positive);
   if (e.delta_alpha >= M_PI / 2) s.fail("delta_alpha", "'delta_alpha' in [ejection] must be below pi/2");
   e.d = s.number("d", e.d, Range::Positive);

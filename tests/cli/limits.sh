@@ -43,6 +43,10 @@ values="[$(seq -s, 1 1001)]"
 refused family render "$SRC/scenes/fig3_7_heading.toml" -o out.png --set "figure.panel.1.values=$values"
 contains family family.err "'values' has 1001 entries, more than the 1000 runs a panel's family may have"
 
+# vortices: every step costs their number squared
+refused ejections render "$SRC/scenes/fig5_1_shedding.toml" -o out.mp4 --set ejection.count=100000
+contains ejections ejections.err "--set ejection.count=100000: 'count' in [ejection] must be between 0 and 2000 (got 100000)"
+
 refused rows simulate "$SCENE" --csv out.csv --every 1e-9
 contains rows rows.err "--every 1e-09 over [simulate] t_end = 30 s gives 3e+10 rows, more than the 10000000 rows ambient writes: use a larger --every"
 finish

@@ -357,6 +357,16 @@ TEST_F(SceneErrorsTest, SweepPointLimit) {
   EXPECT_TRUE(has(e, "has over 1e9 points")) << e;
 }
 
+TEST_F(SceneErrorsTest, VortexCountLimit) {
+  std::string text = "[scene]\nsystem = \"vortex\"\n";
+  for (int i = 0; i < 2001; ++i) text += "[[vortex]]\nx = " + std::to_string(3 + i) + "\n";
+  std::string e = error(text);
+  EXPECT_TRUE(has(e, "2001 [[vortex]] entries, more than the 2000 a scene may start with")) << e;
+  EXPECT_TRUE(has(e, "bad.toml:3:")) << e;  // at the first [[vortex]]
+  e = error("[scene]\nsystem = \"vortex\"\n[ejection]\ncount = 2001\n");
+  EXPECT_TRUE(has(e, "'count' in [ejection] must be between 0 and 2000 (got 2001)")) << e;
+}
+
 // suggestions: typos and long forms of short keys, never an unrelated key
 TEST(SuggestKey, NearMissesOnly) {
   using ambient::scene::suggestKey;
