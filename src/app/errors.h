@@ -1,7 +1,6 @@
 #pragma once
-// Exit codes and the errors the CLI maps onto them.
-#include <stdexcept>
-#include <string>
+// Exit codes, and the errors the CLI maps onto them (the study layer's and its own).
+#include "study/errors.h"
 
 namespace ambient::app {
 
@@ -15,22 +14,8 @@ enum ExitCode : int {
   kOutputFailed = 4,    // rendering or encoding failed
 };
 
-// A bad command-line option (exit 2).
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-// Writing an output file failed part-way (a full disk, an I/O error): exit 4.
-class OutputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-// The simulation stopped (non-finite state, vortex inside the body...): says when and why.
-class SimulationError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+using study::OutputError;
+using study::SimulationError;
+using study::UsageError;
 
 }  // namespace ambient::app

@@ -63,7 +63,7 @@ TEST(FuzzRegressions, SceneSeedOverridesApply) {
   ASSERT_EQ(in.overrides.size(), 3u);
   EXPECT_EQ(in.overrides[0], "platform.M=2.5");
   const auto spec = ambient::scene::SceneDocument::fromText("seed.toml", in.toml).spec(in.overrides);
-  EXPECT_EQ(spec.beanie.platform.M, 2.5);
+  EXPECT_EQ(spec.beanie().platform.M, 2.5);
   EXPECT_EQ(spec.render.duration, 3.0);
   // the failing seed fails as a SceneError naming the first bad option
   const ambient::fuzz::SceneInput bad =

@@ -1,0 +1,34 @@
+#pragma once
+// CSV files written through a temporary name and renamed when complete, so an interrupted or
+// failed run never leaves a truncated table under the final name.
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "image/atomic_file.h"
+
+namespace ambient::study {
+
+class CsvWriter {
+ public:
+  // Opens a temporary file beside `path` and writes the header row. Throws OutputError if the
+  // directory is not writable.
+  CsvWriter(const std::string& path, const std::vector<std::string>& header);
+  ~CsvWriter();
+  void row(const std::vector<double>& values);   // %.10g each
+  void rowText(const std::vector<std::string>& cells);
+  void commit();                                 // flush, close, rename into place
+  // rows and commit throw OutputError naming the path when a write fails (a full disk)
+
+ private:
+  [[noreturn]] void fail();  // closes the file, throws OutputError with errno's reason
+
+  image::TempFile temp_;
+  std::FILE* file_ = nullptr;
+  size_t columns_;
+};
+
+std::string formatNumber(double x);
+
+}  // namespace ambient::study
