@@ -2,6 +2,7 @@
 // The CLI: parses options, runs a subcommand, maps errors onto exit codes (errors.h).
 #include <CLI/CLI.hpp>
 
+#include <csignal>
 #include <cstdio>
 #include <map>
 
@@ -9,11 +10,13 @@
 #include "app/commands.h"
 #include "app/errors.h"
 #include "app/scene_keys_cmd.h"
+#include "app/signals.h"
 #include "image/image_error.h"
 #include "output/sink.h"
 #include "render/renderer.h"
 #include "scene/scene_error.h"
 #include "viewer/panels.h"
+#include "sim/stop.h"
 
 using namespace ambient;
 using namespace ambient::app;
@@ -150,6 +153,7 @@ int main(int argc, char** argv) {
     return code == 0 ? kOk : kBadInput;
   }
 
+  installStopHandlers();  // SIGINT/SIGTERM stop every command cleanly (signals.h)
   try {
     if (c_render->parsed()) return runRender(render);
     if (c_simulate->parsed()) return runSimulate(simulate);
@@ -158,10 +162,15 @@ int main(int argc, char** argv) {
     if (c_compare->parsed()) return runCompare(compare);
     if (c_bench->parsed()) return runBench(bench);
     if (c_scene_keys->parsed()) return runSceneKeys(scene_keys);
+  } catch (const sim::Stopped& e) {
+    const char* name = e.signal() == SIGINT ? "SIGINT" : e.signal() == SIGTERM ? "SIGTERM" : "a signal";
+    return fail(128 + e.signal(), std::string("stopped by ") + name + " before the output was complete; nothing written");
   } catch (const scene::SceneError& e) {
     return fail(kBadInput, e.what());
   } catch (const UsageError& e) {
     return fail(kBadInput, e.what());
+  } catch (const OutputError& e) {
+    return fail(kOutputFailed, e.what());
   } catch (const SimulationError& e) {
     return fail(kSimulationFailed, e.what());
   } catch (const image::ImageError& e) {

@@ -185,7 +185,6 @@ int runRender(const RenderArgs& args) {
     spec.render.width = w;
     spec.render.height = h;
   }
-  installStopHandlers();
   if (kind == OutputKind::Vector) {
     // a .pdf/.svg is a [figure] drawn as paths and text; the other pictures are raster only
     if (!spec.figure.present)

@@ -12,15 +12,18 @@ namespace ambient::study {
 
 class CsvWriter {
  public:
-  // Opens a temporary file beside `path` and writes the header row. Throws UsageError if the
+  // Opens a temporary file beside `path` and writes the header row. Throws OutputError if the
   // directory is not writable.
   CsvWriter(const std::string& path, const std::vector<std::string>& header);
   ~CsvWriter();
   void row(const std::vector<double>& values);   // %.10g each
   void rowText(const std::vector<std::string>& cells);
   void commit();                                 // flush, close, rename into place
+  // rows and commit throw OutputError naming the path when a write fails (a full disk)
 
  private:
+  [[noreturn]] void fail();  // closes the file, throws OutputError with errno's reason
+
   image::TempFile temp_;
   std::FILE* file_ = nullptr;
   size_t columns_;

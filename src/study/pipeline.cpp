@@ -9,6 +9,7 @@
 #include "output/mp4_sink.h"
 #include "output/png_sink.h"
 #include "render/offscreen_renderer.h"
+#include "sim/stop.h"
 #include "study/output_path.h"
 
 namespace ambient::study {
@@ -70,6 +71,9 @@ PipelineResult runPipeline(const scene::RenderSpec& spec, const PipelineJob& job
       if (is_video) call(hooks.tune_thread);
       for (int i = job.first; i < job.last && !stop(); ++i)
         if (!queue.push({i, job.frameAt(i)})) break;
+    } catch (const sim::Stopped&) {
+      // a stop request inside the simulation (sim/stop.h): the frames so far still make a
+      // shorter output, as a stop between frames does
     } catch (...) {
       sim_error = std::current_exception();
     }
