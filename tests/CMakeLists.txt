@@ -26,3 +26,4 @@ ambient_test_folder(video video ambient_bench ambient_output ambient_image PkgCo
 
 include(golden/golden.cmake)
 include(cli/cli.cmake)
+ambient_test_folder(viewer viewer ambient_viewer)

@@ -2,10 +2,12 @@
 // this CLI's own render as the end-to-end run.
 #include <malloc.h>
 
+#include <cstdio>
 #include <filesystem>
 
 #include "app/commands.h"
 #include "app/errors.h"
+#include "viewer/session_bench.h"
 
 namespace ambient::app {
 
@@ -20,7 +22,34 @@ std::string defaultScenePath() {
                    " or one folder above it: give the scene with --scene");
 }
 
+namespace {
+
+// the interactive session at 1280x720 with every panel open (viewer/session_bench.h), on the
+// default scene and on fig5_4 beside it
+void benchView() {
+  const std::filesystem::path scenes = std::filesystem::path(defaultScenePath()).parent_path();
+  struct Case {
+    const char *scene, *key, *a, *b;
+  };
+  for (const Case& c : {Case{"beanie_passive.toml", "beanie.1.phi", "1.0", "0.9"},
+                        Case{"fig5_4_impact_flow.toml", "neighbour.impact_angle", "0.0", "0.05"}}) {
+    for (double at : {0.0, 10.0}) {
+      const viewer::ViewBenchResult r =
+          viewer::benchmarkView((scenes / c.scene).string(), 1280, 720, 300, c.key, c.a, c.b, 9, at);
+      std::printf("view: %-24s 1280x720, panels open: %5.1f frames/s (median %.1f ms, CPU %.1f ms a frame); "
+                  "edit of %s at t = %g s to its first frame: median %.0f ms, max %.0f ms\n",
+                  c.scene, r.fps, r.frame_ms_median, r.cpu_ms_per_frame, c.key, at, r.edit_ms_median, r.edit_ms_max);
+    }
+  }
+}
+
+}  // namespace
+
 int runBench(const BenchArgs& a) {
+  if (a.what == BenchWhat::View) {
+    benchView();
+    return kOk;
+  }
   const auto wants = [&](BenchWhat w) { return a.what == BenchWhat::All || a.what == w; };
   bench::BenchOptions o = a;
   if (o.scene.empty() && (wants(BenchWhat::Render) || wants(BenchWhat::Still)))

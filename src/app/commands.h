@@ -43,6 +43,15 @@ struct SweepArgs : SceneArgs {
 };
 int runSweep(const SweepArgs& args);
 
+struct ViewArgs : SceneArgs {
+  int width = 1280, height = 720;  // window size, screen coordinates
+  bool paused = false;             // start paused
+  double at = 0;                   // s, the playhead at the start
+  double exit_after = 0;           // s of wall time, then close (tests)
+  std::string screenshot;          // PNG of the last image shown, written on exit
+};
+int runView(const ViewArgs& args);
+
 struct CompareArgs {
   std::string expected, actual, diff;
   int max_abs = 2;
@@ -50,7 +59,7 @@ struct CompareArgs {
 };
 int runCompare(const CompareArgs& args);
 
-enum class BenchWhat { All, Render, Still, Sweep, Vortex };
+enum class BenchWhat { All, Render, Still, Sweep, Vortex, View };  // View: not part of All
 struct BenchArgs : bench::BenchOptions {
   BenchWhat what = BenchWhat::All;  // scene: empty = the default scene
 };

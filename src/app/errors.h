@@ -14,6 +14,7 @@ enum ExitCode : int {
   kOutputFailed = 4,    // rendering or encoding failed
 };
 
+using study::OutputError;
 using study::SimulationError;
 using study::UsageError;
 

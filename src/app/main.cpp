@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <csignal>
 #include <cstdio>
 #include <map>
 
@@ -10,10 +11,13 @@
 #include "app/commands.h"
 #include "app/errors.h"
 #include "app/scene_keys_cmd.h"
+#include "app/signals.h"
 #include "image/image_error.h"
 #include "output/sink.h"
 #include "render/renderer.h"
 #include "scene/scene_error.h"
+#include "viewer/panels.h"
+#include "sim/stop.h"
 
 using namespace ambient;
 using namespace ambient::app;
@@ -71,6 +75,20 @@ CLI::App* addSweep(CLI::App& app, SweepArgs& a) {
   return c;
 }
 
+CLI::App* addView(CLI::App& app, ViewArgs& a) {
+  auto* c = app.add_subcommand("view", "Open a scene in an interactive window: play, scrub, edit, export");
+  addSceneArgs(c, a);
+  c->add_option("--width", a.width, "Window width (default 1280)")->check(CLI::Range(64, 16384));
+  c->add_option("--height", a.height, "Window height (default 720)")->check(CLI::Range(64, 16384));
+  c->add_flag("--paused", a.paused, "Start paused");
+  c->add_option("--at", a.at, "Start at this simulated time, s (default 0)")->check(CLI::NonNegativeNumber);
+  c->add_option("--exit-after", a.exit_after, "Close after this many seconds (for scripts and tests)")
+      ->check(CLI::NonNegativeNumber);
+  c->add_option("--screenshot", a.screenshot, "On exit, write the last image the window showed (PNG)");
+  c->footer("Keys and mouse:\n" + viewer::controlsHelp());
+  return c;
+}
+
 CLI::App* addCompare(CLI::App& app, CompareArgs& a) {
   auto* c = app.add_subcommand("compare", "Compare two PNGs; exit 0 if they match within tolerance, 1 if not");
   c->add_option("expected", a.expected, "Reference PNG")->required();
@@ -87,8 +105,9 @@ CLI::App* addBench(CLI::App& app, BenchArgs& a) {
                                                   {"render", BenchWhat::Render},
                                                   {"still", BenchWhat::Still},
                                                   {"sweep", BenchWhat::Sweep},
-                                                  {"vortex", BenchWhat::Vortex}};
-  c->add_option("what", a.what, "all | render | still | sweep | vortex")
+                                                  {"vortex", BenchWhat::Vortex},
+                                                  {"view", BenchWhat::View}};
+  c->add_option("what", a.what, "all | render | still | sweep | vortex | view (view: not part of all)")
       ->transform(CLI::CheckedTransformer(whats, CLI::ignore_case));
   c->add_option("--frames", a.frames, "Frames of the render benchmark (default 300)");
   c->add_option("--repeat", a.repeat, "Runs of the end-to-end and x264-alone timings; the best of each is kept, and each pair's ratio reported (default 3)")
@@ -148,11 +167,13 @@ int main(int argc, char** argv) {
   SimulateArgs simulate;
   SweepArgs sweep;
   CompareArgs compare;
+  ViewArgs view;
   BenchArgs bench;
   SceneKeysArgs scene_keys;
   auto* c_render = addRender(app, render);
   auto* c_simulate = addSimulate(app, simulate);
   auto* c_sweep = addSweep(app, sweep);
+  auto* c_view = addView(app, view);
   auto* c_compare = addCompare(app, compare);
   auto* c_bench = addBench(app, bench);
   auto* c_scene_keys = addSceneKeys(app, scene_keys);
@@ -168,17 +189,24 @@ int main(int argc, char** argv) {
     return code == 0 ? kOk : kBadInput;
   }
 
+  installStopHandlers();  // SIGINT/SIGTERM stop every command cleanly (signals.h)
   try {
     if (c_render->parsed()) return runRender(render);
     if (c_simulate->parsed()) return runSimulate(simulate);
     if (c_sweep->parsed()) return runSweep(sweep);
+    if (c_view->parsed()) return runView(view);
     if (c_compare->parsed()) return runCompare(compare);
     if (c_bench->parsed()) return runBench(bench);
     if (c_scene_keys->parsed()) return runSceneKeys(scene_keys);
+  } catch (const sim::Stopped& e) {
+    const char* name = e.signal() == SIGINT ? "SIGINT" : e.signal() == SIGTERM ? "SIGTERM" : "a signal";
+    return fail(128 + e.signal(), std::string("stopped by ") + name + " before the output was complete; nothing written");
   } catch (const scene::SceneError& e) {
     return fail(kBadInput, e.what());
   } catch (const UsageError& e) {
     return fail(kBadInput, e.what());
+  } catch (const OutputError& e) {
+    return fail(kOutputFailed, e.what());
   } catch (const SimulationError& e) {
     return fail(kSimulationFailed, e.what());
   } catch (const image::ImageError& e) {

@@ -249,7 +249,6 @@ int runRender(const RenderArgs& args) {
     spec.render.height = h;
   }
   checkStillOptions(spec, args, kind);
-  installStopHandlers();
   if (kind == OutputKind::Vector) {
     // a .pdf/.svg is a [figure] drawn as paths and text; the other pictures are raster only
     if (!spec.figure.present)

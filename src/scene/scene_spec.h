@@ -67,6 +67,9 @@ struct CameraSpec {
 // the layers a view can draw, by system: beanie (platform .. beanie), vortex (flow .. path)
 enum class Layer { Platform, Trail, Ghosts, Beanie, Flow, Streamlines, Trails, Vortices, Body, Path,
                    Colorbar, Overlay, Count };
+// the Layer a name of [view] layers means ("platform", "trails", ...; nullopt for none)
+std::optional<Layer> layerNamed(const std::string& name);
+
 struct LayerSet {
   bool listed = false;               // false: the view draws its system's defaults
   std::bitset<static_cast<size_t>(Layer::Count)> on;

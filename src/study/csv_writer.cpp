@@ -1,4 +1,4 @@
-// CSV output through a temporary file.
+// CSV output through a temporary file, or straight to standard output for path "-".
 #include "study/csv_writer.h"
 
 #include <cerrno>
@@ -25,12 +25,12 @@ CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& he
   makeParentDirectories(path);
   temp_ = std::make_unique<image::TempFile>(path);
   file_ = std::fopen(temp_->path().c_str(), "w");
-  if (!file_) throw UsageError("cannot write " + path + ": " + std::strerror(errno));
+  if (!file_) throw OutputError("cannot write " + path + ": " + std::strerror(errno));
   rowText(header);
 }
 
 CsvWriter::~CsvWriter() {
-  if (file_ && temp_) std::fclose(file_);
+  if (file_ && temp_) std::fclose(file_);  // standard output stays open
 }
 
 void CsvWriter::rowText(const std::vector<std::string>& cells) {
@@ -38,6 +38,17 @@ void CsvWriter::rowText(const std::vector<std::string>& cells) {
     std::fputs(cells[i].c_str(), file_);
     std::fputc(i + 1 < cells.size() ? ',' : '\n', file_);
   }
+  // a full disk stops the run at once (the buffered stream fails at its next flush), not after
+  // the whole simulation; the temporary file goes with this object
+  if (std::ferror(file_)) fail();
+}
+
+void CsvWriter::fail() {
+  const std::string why = std::strerror(errno);
+  if (temp_) std::fclose(file_);
+  file_ = nullptr;
+  throw OutputError("writing " + (temp_ ? temp_->finalPath() : std::string("standard output")) +
+                    " failed: " + why);
 }
 
 void CsvWriter::row(const std::vector<double>& values) {
@@ -48,15 +59,14 @@ void CsvWriter::row(const std::vector<double>& values) {
 }
 
 void CsvWriter::commit() {
-  const bool ok = std::fflush(file_) == 0 && !std::ferror(file_);
-  if (!temp_) {  // standard output stays open
+  if (std::fflush(file_) != 0 || std::ferror(file_)) fail();
+  if (!temp_) {  // standard output: flushed, nothing to rename
     file_ = nullptr;
-    if (!ok) throw UsageError(std::string("writing standard output failed: ") + std::strerror(errno));
     return;
   }
-  std::fclose(file_);
+  const bool closed = std::fclose(file_) == 0;
   file_ = nullptr;
-  if (!ok) throw UsageError("writing " + temp_->finalPath() + " failed: " + std::strerror(errno));
+  if (!closed) throw OutputError("writing " + temp_->finalPath() + " failed: " + std::strerror(errno));
   temp_->commit();
 }
 

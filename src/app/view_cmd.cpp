@@ -1,0 +1,47 @@
+// `ambient view`: the interactive session in a desktop window.
+#include <cstdlib>
+#include <cstdio>
+
+#include "app/commands.h"
+#include "app/errors.h"
+#include "scene/load_scene.h"
+#include "window/view_window.h"
+
+namespace ambient::app {
+namespace {
+
+int noDisplay(const std::string& why) {
+  std::fprintf(stderr,
+               "ambient: view needs a display (%s).\n"
+               "  Without one, render the scene instead: ambient render SCENE -o out.mp4 (or out.png --at T);\n"
+               "  a browser front-end for headless machines (ambient serve) is coming.\n",
+               why.c_str());
+  return kBadInput;
+}
+
+}  // namespace
+
+int runView(const ViewArgs& args) {
+  // a bad scene is reported as such, display or not
+  scene::loadScene(args.scene, args.sets);
+  const char* display = std::getenv("DISPLAY");
+  const char* wayland = std::getenv("WAYLAND_DISPLAY");
+  if ((!display || !*display) && (!wayland || !*wayland)) return noDisplay("DISPLAY is not set");
+  viewer::SessionOptions s;
+  s.scene = args.scene;
+  s.sets = args.sets;
+  s.width = args.width;
+  s.height = args.height;
+  s.playing = !args.paused;
+  s.at = args.at;
+  window::WindowOptions w;
+  w.exit_after = args.exit_after;
+  w.screenshot = args.screenshot;
+  try {
+    return window::runWindow(s, w);
+  } catch (const window::NoDisplayError& e) {
+    return noDisplay(e.what());
+  }
+}
+
+}  // namespace ambient::app

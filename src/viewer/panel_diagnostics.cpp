@@ -1,0 +1,75 @@
+// Diagnostics: every diagnostics column at the sample on screen (energy and its drift, momenta,
+// the constraint residual, vortex count and gap: the columns of `ambient simulate`), and a live
+// plot of any column (drawn into the picture by ambient's plot code, see addPlot).
+#include <algorithm>
+#include <cmath>
+
+#include "viewer/panel_layout.h"
+#include "viewer/panels.h"
+
+namespace ambient::viewer {
+namespace {
+
+void values(Session& session) {
+  // the row at the sample on screen, and the first one for the energy drift
+  std::vector<double> row, first;
+  const long k = session.shownSample();
+  session.history().read([&](const HistoryData& h) {
+    if (h.status.generation != session.generation() || k < 0 || k >= static_cast<long>(h.rows.size())) return;
+    row = h.rows[k];
+    first = h.rows.front();
+  });
+  if (row.empty()) {
+    ImGui::TextUnformatted("simulating...");
+    return;
+  }
+  const auto& c = session.columns();
+  const auto energy = std::find(c.begin(), c.end(), "energy");
+  if (energy != c.end()) {
+    const size_t i = energy - c.begin();
+    const double e = row[i], e0 = first[i];
+    ImGui::Text("energy %.6g   drift %.2e", e, std::abs(e0) > 0 ? (e - e0) / std::abs(e0) : e - e0);
+  }
+  const HistoryStatus st = session.status();
+  ImGui::Text("sample %ld of %ld (every %.4g s)", k, st.samples, session.playback().timeline().sampleInterval());
+  // every column, name and value
+  const float h = ImGui::GetTextLineHeightWithSpacing() * 5.5f;
+  if (ImGui::BeginTable("columns", 2, ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg, ImVec2(0, h))) {
+    for (size_t i = 1; i < c.size() && i < row.size(); ++i) {
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(c[i].c_str());
+      ImGui::TableNextColumn();
+      ImGui::Text("%.6g", row[i]);
+    }
+    ImGui::EndTable();
+  }
+}
+
+}  // namespace
+
+void drawDiagnosticsPanel(Session& session) {
+  const float s = ImGui::GetFontSize() / 15;
+  placeWindow(session, 10 * s, 320 * s, 300 * s, std::max(200 * s, ImGui::GetIO().DisplaySize.y - 330 * s));
+  // no window background: the picture draws it under the plot (addPlot), one frame behind
+  if (ImGui::Begin("Diagnostics", nullptr, ImGuiWindowFlags_NoBackground)) {
+    values(session);
+    const auto& c = session.columns();
+    int col = session.plotColumn();
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 10);
+    if (ImGui::BeginCombo("plot", c[col].c_str())) {
+      for (size_t i = 1; i < c.size(); ++i)
+        if (ImGui::Selectable(c[i].c_str(), static_cast<int>(i) == col)) session.setPlotColumn(static_cast<int>(i));
+      ImGui::EndCombo();
+    }
+    noteItem(session, "plot");
+    const ImVec2 avail = ImGui::GetContentRegionAvail();
+    const ImVec2 at = ImGui::GetCursorScreenPos();
+    ImGui::Dummy(ImVec2(avail.x, std::max(avail.y, 60 * s)));
+    const ImVec2 wp = ImGui::GetWindowPos(), ws = ImGui::GetWindowSize();
+    if (!ImGui::IsWindowCollapsed())
+      session.setPlotRect({wp.x, wp.y, ws.x, ws.y}, {at.x, at.y, avail.x, std::max(avail.y, 60 * s)});
+  }
+  ImGui::End();
+}
+
+}  // namespace ambient::viewer

@@ -1,0 +1,112 @@
+// View: camera, frame of reference, layers, trails, ghosts, arrows, streamlines.
+#include <algorithm>
+
+#include "scene/system_sections.h"
+#include "viewer/panel_layout.h"
+#include "viewer/panels.h"
+
+namespace ambient::viewer {
+namespace {
+
+void combo(Session& session, const char* label, const std::string& key, const std::string& current,
+           const std::vector<std::string>& options) {
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8);
+  if (ImGui::BeginCombo(label, current.c_str())) {
+    for (const std::string& o : options)
+      if (ImGui::Selectable(o.c_str(), o == current)) session.edit(key, "\"" + o + "\"");
+    ImGui::EndCombo();
+  }
+  noteItem(session, key);
+}
+
+bool has(const std::vector<std::string>& names, const char* name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+void layers(Session& session, const scene::ViewSpec& v, const std::vector<std::string>& all) {
+  // not listed: the system's defaults, every layer but ghosts (on with view.ghosts > 0),
+  // streamlines (view.streamlines) and the colour bar (view.arrow_speed_color), as the views say
+  std::vector<std::string> on;
+  for (const std::string& name : all) {
+    const auto layer = scene::layerNamed(name);
+    const bool shown = v.layers.listed ? layer && v.layers.has(*layer)
+                                       : (name != "ghosts" || v.ghosts > 0) && (name != "streamlines" || v.streamlines) &&
+                                             (name != "colorbar" || v.arrow_speed_color);
+    if (shown) on.push_back(name);
+  }
+  bool changed = false;
+  for (const std::string& name : all) {
+    bool shown = has(on, name.c_str());
+    if (ImGui::Checkbox(name.c_str(), &shown)) {
+      changed = true;
+      if (shown) on.push_back(name);
+      else on.erase(std::remove(on.begin(), on.end(), name), on.end());
+    }
+    noteItem(session, "view.layers." + name);
+  }
+  if (!changed) return;
+  std::string list = "[";
+  for (size_t i = 0; i < on.size(); ++i) list += (i ? ", \"" : "\"") + on[i] + "\"";
+  session.edit("view.layers", list + "]");
+}
+
+void drag(Session& session, const char* label, const std::string& key, double value, double lo, double hi) {
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8);
+  double v = value;
+  if (ImGui::DragScalar(label, ImGuiDataType_Double, &v, 0.05f, &lo, &hi, "%.3g") && v != value)
+    session.edit(key, formatNumber(v));
+  noteItem(session, key);
+}
+
+void integer(Session& session, const char* label, const std::string& key, int value, int lo, int hi) {
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8);
+  int v = value;
+  if (ImGui::DragInt(label, &v, 0.2f, lo, hi) && v != value) session.edit(key, std::to_string(v));
+  noteItem(session, key);
+}
+
+void toggle(Session& session, const char* label, const std::string& key, bool value) {
+  bool v = value;
+  if (ImGui::Checkbox(label, &v)) session.edit(key, v ? "true" : "false");
+  noteItem(session, key);
+}
+
+}  // namespace
+
+void drawViewPanel(Session& session) {
+  const float s = ImGui::GetFontSize() / 15;
+  placeWindow(session, 10 * s, 10 * s, 300 * s, 300 * s);
+  if (ImGui::Begin("View")) {
+    const scene::ViewSpec& v = session.spec().view;
+    // what the system draws decides which options apply (scene/system_sections.h)
+    const scene::SystemSections* system = scene::findSystemSections(session.spec().system);
+    const std::vector<std::string> all = system ? system->layers : std::vector<std::string>{};
+    const char* modes[] = {"fit", "follow", "fixed"};        // scene::CameraMode order
+    const char* frames[] = {"world", "platform", "body"};    // scene::ViewFrame order
+    if (ImGui::Button("Fit (F)")) session.fit();
+    ImGui::SameLine();
+    combo(session, "camera", "view.camera", modes[static_cast<int>(v.camera.mode)], {"fit", "follow", "fixed"});
+    std::vector<std::string> frame_options = {"world"};
+    if (has(all, "platform")) frame_options.push_back("platform");
+    if (has(all, "body")) frame_options.push_back("body");
+    combo(session, "frame", "view.frame", frames[static_cast<int>(v.frame)], frame_options);
+    if (ImGui::TreeNodeEx("layers", ImGuiTreeNodeFlags_DefaultOpen)) {
+      layers(session, v, all);
+      ImGui::TreePop();
+    }
+    drag(session, "trail, s (0 = all)", "view.trail", v.trail, 0, 1e6);
+    toggle(session, "overlay box", "view.overlay", v.overlay);
+    if (has(all, "ghosts")) {
+      integer(session, "ghosts", "view.ghosts", v.ghosts, 0, 1000);
+      drag(session, "ghost interval, s", "view.ghost_interval", v.ghost_interval, 0.01, 1e6);
+    }
+    if (has(all, "flow")) {
+      integer(session, "arrows across", "view.arrows_x", v.arrows_x, 0, 400);
+      toggle(session, "colour arrows by speed", "view.arrow_speed_color", v.arrow_speed_color);
+      toggle(session, "streamlines", "view.streamlines", v.streamlines);
+    }
+  }
+  ImGui::End();
+}
+
+}  // namespace ambient::viewer
