@@ -38,8 +38,7 @@ for _ in $(seq 600); do
   running || break
   sleep 0.1
 done
-if running; then
-  kill "-$SIGNAL" "$pid"
+if running && kill "-$SIGNAL" "$pid" 2>/dev/null; then
   # the second one after a moment, so it is not merged with the first while pending
   if [ "$COUNT" -ge 2 ]; then
     sleep 0.05
@@ -50,13 +49,15 @@ else
   echo "note: the render ended before the signal"
 fi
 
-# it must stop soon after the signal; a hang is a failure
+# it must stop soon after the signal; a hang is a failure (decided by the loop alone: a
+# process seen gone once is gone, whatever a later look at /proc shows while it exits)
+stopped=0
 for _ in $(seq 600); do
-  running || break
+  running || { stopped=1; break; }
   sleep 0.1
 done
-if running; then
-  kill -KILL "$pid"
+if [ "$stopped" -eq 0 ]; then
+  kill -KILL "$pid" 2>/dev/null
   fail "the render did not stop within 60 s of SIG$SIGNAL"
 fi
 wait "$pid"

@@ -44,13 +44,14 @@ fi
 # the signal, then the time until the process is gone (ms)
 start=$(date +%s%N)
 kill "-$SIGNAL" "$pid"
+stopped=0
 for _ in $(seq 300); do
-  running || break
+  running || { stopped=1; break; }
   sleep 0.02
 done
 stopped_ms=$(( ($(date +%s%N) - start) / 1000000 ))
-if running; then
-  kill -KILL "$pid"
+if [ "$stopped" -eq 0 ]; then
+  kill -KILL "$pid" 2>/dev/null
   fail "$CASE: still running 6 s after SIG$SIGNAL"
 fi
 wait "$pid"
