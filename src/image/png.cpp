@@ -5,6 +5,7 @@
 #include <png.h>
 
 #include <cerrno>
+#include <cmath>
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
@@ -118,6 +119,13 @@ Image decodePng(const uint8_t* data, size_t size, const std::string& name) {
   if (info.width > kMaxPngSide || info.height > kMaxPngSide)
     fail(std::to_string(info.width) + "x" + std::to_string(info.height) +
          " px is larger than the " + std::to_string(kMaxPngSide) + " px per side ambient reads");
+  // Deflate expands at most 1032:1, and a row holds at least 1 + ⌈width/8⌉ filtered bytes
+  // (1 bit per pixel), so a header promising more than the data can hold is refused here,
+  // before a large allocation is zero-filled for rows that never come (found by fuzz_png).
+  const double least_raw = static_cast<double>(info.height) * (1.0 + std::ceil(info.width / 8.0));
+  if (least_raw > 1032.0 * static_cast<double>(size) + 1024.0)
+    fail(std::to_string(info.width) + "x" + std::to_string(info.height) + " px cannot be held in " +
+         std::to_string(size) + " bytes of PNG");
   info.format = PNG_FORMAT_RGBA;
   Image image(static_cast<int>(info.width), static_cast<int>(info.height));
   if (png_image_finish_read(&info, nullptr, image.rgba.data(), 0, nullptr) == 0) fail(info.message);

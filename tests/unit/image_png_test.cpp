@@ -217,6 +217,17 @@ TEST_F(PngTest, HugeHeaderIsRefusedBeforeAllocating) {
   }
 }
 
+TEST_F(PngTest, HeaderLargerThanItsDataCanHoldIsRefused) {
+  // 4096 x 4096 px (64 MB of RGBA) from a 40-odd byte file: deflate cannot expand that far
+  const std::string bytes = pngHeader(4096, 4096);
+  try {
+    ambient::image::decodePng(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), "short.png");
+    FAIL() << "expected ImageError";
+  } catch (const ImageError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot be held in"), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(PngTest, DecodeFromMemoryMatchesTheFile) {
   const Image im = randomImage(7, 5, 3, false);
   writePng(im, file("m.png"));
