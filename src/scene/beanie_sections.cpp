@@ -66,6 +66,14 @@ void readBeanieSystem(Section& top, SceneSpec& spec) {
   p.y = s.number("y", p.y);
   p.xd = s.number("xd", p.xd);
   p.yd = s.number("yd", p.yd);
+  // the drawn plate (the dynamics treat the platform as a rigid body of mass M, of any shape)
+  if (s.has("size")) {
+    const std::vector<double> size = s.numbers("size", 2, 2);
+    if (!(size[0] > 0 && size[1] > 0))
+      s.fail("size", "size in [platform] must be two lengths > 0 (width, height in m)");
+    spec.view.plate_w = size[0];
+    spec.view.plate_h = size[1];
+  }
   s.finish();
 }
 

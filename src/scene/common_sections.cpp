@@ -106,6 +106,39 @@ void readRender(Section& top, SceneSpec& spec) {
   s.finish();
 }
 
+namespace {
+// [view] follow: "all", "beanies", "centroid", "beanie N", "platform" (beanie scenes) or
+// "cylinder" / "cylinder 1" (vortex scenes)
+FollowSpec readFollow(Section& s, const SceneSpec& spec) {
+  const std::string name = s.text("follow", "all");
+  const bool beanie = spec.system == "beanie";
+  FollowSpec f;
+  if (name == "all") return f;
+  if (beanie && name == "beanies") f.target = FollowTarget::Beanies;
+  else if (beanie && name == "centroid") f.target = FollowTarget::Centroid;
+  else if (beanie && name == "platform") f.target = FollowTarget::Platform;
+  else if (!beanie && (name == "cylinder" || name == "cylinder 1")) f.target = FollowTarget::Cylinder;
+  else if (beanie && name.rfind("beanie ", 0) == 0) {
+    const std::string number = name.substr(7);
+    const int n = static_cast<int>(spec.beanie().beanies.size());
+    const bool digits = !number.empty() && number.size() < 6 &&
+                        number.find_first_not_of("0123456789") == std::string::npos;
+    const int i = digits ? std::stoi(number) : 0;
+    if (i < 1 || i > n)
+      s.fail("follow", "follow = \"" + name + "\" in [view] names no beanie (the scene has " +
+                           std::to_string(n) + ": \"beanie 1\" … \"beanie " + std::to_string(n) + "\")");
+    f.target = FollowTarget::Beanie;
+    f.index = i - 1;
+  } else {
+    s.fail("follow", "follow = \"" + name + "\" in [view] is not a subject of " + spec.system +
+                         " scenes (" +
+                         (beanie ? "\"all\", \"beanies\", \"centroid\", \"platform\" or \"beanie N\""
+                                 : "\"all\" or \"cylinder\"") + ")");
+  }
+  return f;
+}
+}  // namespace
+
 void readView(Section& top, SceneSpec& spec) {
   Section s = top.table("view");
   ViewSpec& v = spec.view;
@@ -119,8 +152,16 @@ void readView(Section& top, SceneSpec& spec) {
                         " scenes (their frames: " + list + ")");
   }
   v.frame = frame == "platform" ? ViewFrame::Platform : frame == "body" ? ViewFrame::Body : ViewFrame::World;
-  const std::string camera = s.choice("camera", "fit", {"fit", "follow", "fixed"});
-  v.camera.mode = camera == "follow" ? CameraMode::Follow : camera == "fixed" ? CameraMode::Fixed : CameraMode::Fit;
+  const std::string camera = s.choice("camera", "group", {"group", "fit", "follow", "fixed"});
+  v.camera.mode = camera == "follow" ? CameraMode::Follow
+                  : camera == "fixed" ? CameraMode::Fixed
+                  : camera == "fit"   ? CameraMode::Fit
+                                      : CameraMode::Group;
+  v.camera.follow = readFollow(s, spec);
+  v.camera.smoothing = s.number("smoothing", v.camera.smoothing, Range::NonNegative);
+  // the smoothing in simulated seconds: [0, t_end] plays in `duration` seconds of video
+  const double video_s = spec.render.duration > 0 ? spec.render.duration : spec.simulate.t_end;
+  v.camera.smoothing_sim = v.camera.smoothing * spec.simulate.t_end / video_s;
   if (s.has("center")) {
     const std::vector<double> c = s.numbers("center", 2, 2);
     v.camera.center_x = c[0];

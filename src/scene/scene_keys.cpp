@@ -68,10 +68,19 @@ const std::vector<KeyInfo>& sceneKeys() {
        "frame of the picture and its trails (platform: beanie scenes only, the frame moving with "
        "the platform; body: vortex scenes only, the frame moving with the cylinder; "
        "any other pairing is refused)"},
-      {"view", "camera", T::Choice, "fit", "", "fit, follow, fixed",
-       "fit: the whole run, fixed; follow: moves with the agents; fixed: center and span"},
+      {"view", "camera", T::Choice, "group", "", "group, fit, follow, fixed",
+       "group: keeps the followed subject in view at every time, zooming smoothly; fit: the "
+       "whole run, still; follow: centred on the subject at a constant zoom (span, or the "
+       "largest the subject needs); fixed: center and span"},
+      {"view", "follow", T::Text, "all", "", "all, beanies, centroid, beanie N, platform; cylinder",
+       "whom group and follow keep in view: all = every beanie, and a free or tethered "
+       "platform's origin while it is near them (beanie scenes); the cylinder and the vortices "
+       "within 5 R of it (vortex scenes)", kFreeLimits},
+      {"view", "smoothing", T::Number, "0.5", "s", "≥ 0",
+       "time over which group and follow smooth the camera, seconds of video"},
       {"view", "center", T::Numbers, "[0, 0]", "m", "2 numbers", "centre of a fixed camera"},
-      {"view", "span", T::Number, "0", "m", "≥ 0", "height of the view; 0 = automatic"},
+      {"view", "span", T::Number, "0", "m", "≥ 0",
+       "height of the view; 0 = automatic; group: the least height"},
       {"view", "layers", T::Texts, "the system's", "",
        "beanie: platform, trail, ghosts, beanie, overlay; vortex: flow, streamlines, trails, "
        "vortices, body, path, colorbar, overlay",
@@ -101,6 +110,9 @@ const std::vector<KeyInfo>& sceneKeys() {
       {"platform", "y", T::Number, "0", "m", "", ""},
       {"platform", "xd", T::Number, "0", "m/s", "", "initial velocity, world (free, tethered)"},
       {"platform", "yd", T::Number, "0", "m/s", "", ""},
+      {"platform", "size", T::Numbers, "unbounded", "m", "2 numbers > 0",
+       "drawn plate: width and height, centred on the platform's origin (the dynamics do not "
+       "use it); unbounded: the plate fills the view", kFreeDefault},
       // [[beanie]]
       {"beanie", "m", T::Number, "1", "kg", "> 0", "mass of body and rotor"},
       {"beanie", "B", T::Number, "1", "kg·m²", "> 0", "rotor moment of inertia"},

@@ -57,11 +57,31 @@ struct RenderSpec {
 enum class ViewFrame { World, Platform, Body };
 
 // which world rectangle is shown; pan and zoom edit only this
-enum class CameraMode { Fit, Follow, Fixed };  // fit: the whole run, fixed; follow: centred
+// group: frames the followed subject at every time, zooming smoothly; fit: the whole run, fixed;
+// follow: centred on the subject at a constant zoom; fixed: center and span
+enum class CameraMode { Group, Fit, Follow, Fixed };
+// whom the group and follow cameras keep in view ([view] follow)
+enum class FollowTarget {
+  All,       // every agent: the beanies (and a free or tethered platform), or the cylinder and
+             // the vortices near it
+  Beanies,   // every beanie
+  Beanie,    // one beanie (FollowSpec::index)
+  Centroid,  // the beanies' mean position
+  Platform,  // the platform
+  Cylinder,  // the cylinder
+};
+struct FollowSpec {
+  FollowTarget target = FollowTarget::All;
+  int index = 0;                     // 0-based beanie of FollowTarget::Beanie
+};
 struct CameraSpec {
-  CameraMode mode = CameraMode::Fit;
+  CameraMode mode = CameraMode::Group;
+  FollowSpec follow;
   double center_x = 0, center_y = 0; // fixed camera centre, world units
-  double span = 0;                   // world units visible vertically (0 = automatic)
+  double span = 0;                   // world units visible vertically (0 = automatic; group:
+                                     // the least span)
+  double smoothing = 0.5;            // group/follow: the camera's smoothing time, s of video
+  double smoothing_sim = 0;          // the same in simulated seconds (set by the loader)
 };
 
 // the layers a view can draw, by system: beanie (platform .. beanie), vortex (flow .. path)
@@ -91,6 +111,7 @@ struct ViewSpec {
   bool overlay = true;               // title / time / diagnostics box
   Rgba background{1, 1, 1, 1};
   Rgba platform{0.93f, 0.92f, 0.88f, 1};
+  double plate_w = 0, plate_h = 0;   // [platform] size: drawn plate, m (0: unbounded)
   std::vector<Rgba> palette;         // per agent colour; r < 0 = built-in palette
   std::vector<std::string> labels;   // per agent legend label ("" = "beanie i")
   // vortex scenes

@@ -41,7 +41,7 @@ struct VortexSystem {
   static View makeView(const scene::SceneSpec& s, int w, int h) {
     return View(s.view, s.vortex().ejection, s.title, s.render.scale, w, h);
   }
-  static void addExtent(Extents& e, const Run& r) { e.add(r.state()); }
+  static void addExtent(Extents& e, const Run& r) { e.add(r.time(), r.state()); }
   static Sample sample(const Run& r) { return {r.time(), r.state()}; }
   static viz::Frame build(const View& v, const viz::VortexHistory& h, double t) { return v.build(h, t); }
 };

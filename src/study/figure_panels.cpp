@@ -15,6 +15,12 @@ namespace {
 
 // "J_LT1" -> "J_{LT}" (one beanie) or "J_{LT,1}"; "theta2" -> "θ_2"
 std::string prettyColumn(const std::string& column, int beanies) {
+  // names of the vortex and platform columns as the axis labels write them
+  static const std::vector<std::pair<std::string, std::string>> whole = {
+      {"xc", "x_c"}, {"yc", "y_c"}, {"xp", "x_p"}, {"yp", "y_p"}, {"Lx", "L_x"}, {"Ly", "L_y"},
+      {"J_X", "J_X"}, {"J_Y", "J_Y"}, {"n_vortices", "vortices"}, {"min_gap", "min gap"}};
+  for (const auto& [c, pretty] : whole)
+    if (column == c) return pretty;
   static const std::vector<std::pair<std::string, std::string>> bases = {
       {"J_LT", "J_{LT"}, {"J_RW", "J_{RW"}, {"theta", "θ"}, {"phi", "φ"}, {"xi", "ξ"}, {"x", "x"}, {"y", "y"}};
   for (const auto& [b, pretty] : bases) {
@@ -28,7 +34,35 @@ std::string prettyColumn(const std::string& column, int beanies) {
   return column;
 }
 
+// whether two series of the same x lie on top of each other: every y within `tol`
+bool coincide(const viz::PlotSeries& a, const viz::PlotSeries& b, double tol) {
+  if (a.x != b.x || a.y.size() != b.y.size()) return false;
+  for (size_t i = 0; i < a.y.size(); ++i)
+    if (!(std::abs(a.y[i] - b.y[i]) <= tol)) return false;
+  return true;
+}
+
 }  // namespace
+
+void mergeCoincidentSeries(viz::Plot& plot, const std::vector<std::string>& names,
+                           const std::vector<int>& group) {
+  // a line hidden under another one gets no legend entry of its own: the visible one's entry
+  // names both ("x_c = y_c"), and the hidden one takes its colour (it is drawn on top)
+  double lo = INFINITY, hi = -INFINITY;
+  for (const viz::PlotSeries& s : plot.series)
+    for (double y : s.y)
+      if (std::isfinite(y)) lo = std::min(lo, y), hi = std::max(hi, y);
+  const double tol = hi > lo ? 2e-3 * (hi - lo) : 0;
+  for (size_t j = 0; j < plot.series.size(); ++j)
+    for (size_t k = 0; k < j; ++k) {
+      viz::PlotSeries &a = plot.series[k], &b = plot.series[j];
+      if (group[k] != group[j] || a.label.empty() || b.label.empty() || !coincide(a, b, tol)) continue;
+      a.label += " = " + names[j];
+      b.label.clear();
+      b.color = a.color;
+      break;
+    }
+}
 
 std::string prettyKey(const std::string& key) {
   const size_t dot = key.rfind('.');
@@ -116,8 +150,12 @@ PanelPlot timeseriesPanel(const PanelContext& ctx) {
   if (out.plot.axes.xlabel.empty()) out.plot.axes.xlabel = "t";
   const int beanies = makeSampler(ctx.spec)->agents();
   int colour = 0;
+  std::vector<std::string> pretty;  // per series: its column's name, for a merged entry
+  std::vector<int> run_of;          // per series: its run
   for (size_t r = 0; r < runs.size(); ++r) {
     for (size_t j = 0; j < p.series.size(); ++j) {
+      pretty.push_back(runs.size() == 1 && j < p.labels.size() ? p.labels[j] : prettyColumn(p.series[j], beanies));
+      run_of.push_back(static_cast<int>(r));
       viz::PlotSeries s;
       s.x = columns[r][0];
       s.y = columns[r][j + 1];
@@ -128,6 +166,7 @@ PanelPlot timeseriesPanel(const PanelContext& ctx) {
       out.add(s, runs.size() == 1 ? p.series[j] : runs[r].label + ": " + p.series[j]);
     }
   }
+  mergeCoincidentSeries(out.plot, pretty, run_of);
   // a single curve needs no legend: its name goes on the y axis unless one is given
   if (out.plot.series.size() == 1) {
     if (out.plot.axes.ylabel.empty()) out.plot.axes.ylabel = out.plot.series[0].label;

@@ -1,5 +1,5 @@
 // Figure panels in the plane: paths of beanies or of the cylinder and its vortices (start
-// green, end red), and flow-field snapshots under equal-aspect axes.
+// white ringed, end ink), and flow-field snapshots under equal-aspect axes.
 #include <cmath>
 #include <memory>
 
@@ -28,11 +28,14 @@ viz::PlotSeries marker(double x, double y, viz::Color c, float radius_pt) {
   return m;
 }
 
-// start (green) and end (red) markers of one path; the first pair gets legend entries
+// start (white, ringed) and end (ink) markers of one path, never an agent's hue; the first
+// pair gets legend entries
 void addEnds(PanelPlot& out, const viz::PlotSeries& path, bool& labelled) {
   if (path.x.empty()) return;
   viz::PlotSeries s = marker(path.x.front(), path.y.front(), viz::palette::kStart, 3.2f);
   viz::PlotSeries e = marker(path.x.back(), path.y.back(), viz::palette::kEnd, 3.2f);
+  s.marker_edge = viz::palette::kEnd;
+  s.marker_edge_pt = 1.1f;
   if (!labelled) {
     s.label = "start";
     e.label = "end";
@@ -179,6 +182,8 @@ PanelPlot vortexSnapshotPanel(const PanelContext& ctx) {
   auto spec = std::make_shared<scene::SceneSpec>(panelRuns(ctx).front().spec);
   const double at = ctx.panel.at >= 0 ? ctx.panel.at : spec->simulate.t_end;
   spec->view.overlay = false;
+  // a snapshot panel frames the path as a whole (the group camera is for videos)
+  if (spec->view.camera.mode == scene::CameraMode::Group) spec->view.camera.mode = scene::CameraMode::Fit;
   // a snapshot shows the flow, not the path markers (unless the scene lists layers)
   scene::LayerSet& layers = spec->view.layers;
   if (!layers.listed)
@@ -196,7 +201,7 @@ PanelPlot vortexSnapshotPanel(const PanelContext& ctx) {
     if (!run.advanceTo(t))
       throw SimulationError("simulation of " + spec->path + " failed: " + run.status().message);
     history->add({t, run.state()});
-    extents.add(run.state());
+    extents.add(t, run.state());
   }
   view->setExtents(extents);
 
@@ -205,7 +210,7 @@ PanelPlot vortexSnapshotPanel(const PanelContext& ctx) {
   out.plot.axes = panelAxes(ctx.panel);
   out.plot.axes.equal_aspect = true;
   out.plot.axes.grid = false;
-  const viz::WorldRect cam = view->camera(run.state(), 0.85 * ctx.aspect);
+  const viz::WorldRect cam = view->camera(at, run.state(), 0.85 * ctx.aspect);
   if (!out.plot.axes.xlim) out.plot.axes.xlim = std::make_pair(cam.xmin, cam.xmax);
   if (!out.plot.axes.ylim) out.plot.axes.ylim = std::make_pair(cam.ymin, cam.ymax);
   if (out.plot.axes.title.empty()) out.plot.axes.title = "t = " + viz::fixed(at, 2);

@@ -170,7 +170,7 @@ void SweepAnimation::addCaption(viz::Frame& f, int k) const {
   if (!o.visible) {
     o.visible = true;
     o.lines.clear();
-    o.font_px = std::max(12.0f, 20 * pt);
+    o.font_px = viz::overlayFontPx(pt);
   }
 }
 
@@ -186,7 +186,7 @@ void SweepAnimation::addCurve(viz::Frame& f, int k) const {
     viz::PlotSeries now;
     now.x = {s.x.back()};
     now.y = {s.y.back()};
-    now.color = viz::palette::kEnd;
+    now.color = viz::palette::kHighlight;
     now.line = false;
     now.markers = true;
     now.marker_pt = 2.2f * s.marker_pt;

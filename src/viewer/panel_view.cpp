@@ -81,11 +81,12 @@ void drawViewPanel(Session& session) {
     // what the system draws decides which options apply (scene/system_sections.h)
     const scene::SystemSections* system = scene::findSystemSections(session.spec().system);
     const std::vector<std::string> all = system ? system->layers : std::vector<std::string>{};
-    const char* modes[] = {"fit", "follow", "fixed"};        // scene::CameraMode order
+    const char* modes[] = {"group", "fit", "follow", "fixed"};  // scene::CameraMode order
     const char* frames[] = {"world", "platform", "body"};    // scene::ViewFrame order
     if (ImGui::Button("Fit (F)")) session.fit();
     ImGui::SameLine();
-    combo(session, "camera", "view.camera", modes[static_cast<int>(v.camera.mode)], {"fit", "follow", "fixed"});
+    combo(session, "camera", "view.camera", modes[static_cast<int>(v.camera.mode)],
+          {"group", "fit", "follow", "fixed"});
     std::vector<std::string> frame_options = {"world"};
     if (has(all, "platform")) frame_options.push_back("platform");
     if (has(all, "body")) frame_options.push_back("body");

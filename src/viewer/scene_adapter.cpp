@@ -118,7 +118,7 @@ double sampleTime(const Sample& s) {
 
 void RunExtents::add(const Sample& s) {
   if (const auto* b = std::get_if<viz::BeanieSample>(&s)) beanie.add(*b);
-  else vortex.add(std::get<viz::VortexSample>(s).state);
+  else vortex.add(std::get<viz::VortexSample>(s).t, std::get<viz::VortexSample>(s).state);
 }
 
 std::unique_ptr<Stepper> makeStepper(const scene::SceneSpec& spec) { return entry(spec).stepper(spec); }

@@ -19,16 +19,21 @@ BeanieSample sampleBeanies(const sim::BeanieSystem& system, double t, const Eige
 }
 
 void BeanieExtents::add(const BeanieSample& s) {
+  BeaniePlaces at{s.t, s.platform, {}};
   for (const sim::BeaniePose& b : s.beanies) {
     world.add(b.x + s.platform.x(), b.y + s.platform.y());
     relative.add(b.x, b.y);
+    at.beanies.emplace_back(b.x, b.y);
   }
+  places.push_back(std::move(at));
 }
 
 BeanieView::BeanieView(const scene::ViewSpec& view, const sim::BeanieSystemSpec& model,
                        std::string title, double scale, int width, int height)
     : view_(view), title_(std::move(title)), width_(width), height_(height),
-      platform_frame_(view.frame == scene::ViewFrame::Platform) {
+      platform_frame_(view.frame == scene::ViewFrame::Platform),
+      platform_moves_(model.platform.drive == sim::PlatformDrive::Free ||
+                      model.platform.drive == sim::PlatformDrive::Tethered) {
   pt_ = scaleFor(height, scale).px_per_pt;
   // the largest wheel distance sets the size of every body (a = 0 still draws a body)
   body_ = 0;
@@ -49,7 +54,20 @@ Color BeanieView::ground() const {
   return toColor(layer(scene::Layer::Platform) ? view_.platform : view_.background);
 }
 
-void BeanieView::setExtents(const BeanieExtents& extents) { extents_ = extents; }
+void BeanieView::setExtents(const BeanieExtents& extents) {
+  // the track takes the places it has not seen (a viewer's run grows); a run that is not the
+  // one tracked starts it anew
+  const bool same_run = tracked_ <= extents.places.size() &&
+                        (tracked_ == 0 || extents.places[tracked_ - 1].t == extents_.places[tracked_ - 1].t);
+  if (!same_run) {
+    track_.clear();
+    tracked_ = 0;
+  }
+  extents_ = extents;
+  for (; tracked_ < extents_.places.size(); ++tracked_)
+    track_.add(extents_.places[tracked_].t, subject(extents_.places[tracked_]));
+  track_.solve(view_.camera.smoothing_sim);
+}
 
 Eigen::Vector2d BeanieView::platformOffset(const Eigen::Vector2d& platform) const {
   return platform_frame_ ? Eigen::Vector2d(0, 0) : platform;
@@ -60,22 +78,68 @@ Eigen::Vector2d BeanieView::toView(const BeanieSample& s, int i) const {
   return Eigen::Vector2d(b.x, b.y) + platformOffset(s.platform);
 }
 
-WorldRect BeanieView::camera(const BeanieSample& s) const {
+Extent BeanieView::subject(const BeaniePlaces& s) const {
+  // the followed beanies' centres, padded by a body on every side, and a free platform's origin
+  // (the whole plate when the platform itself is followed and has a size)
+  const scene::FollowSpec& f = view_.camera.follow;
+  const Eigen::Vector2d o = platformOffset(s.platform);
+  const double pad = 1.5 * body_;
+  Extent e;
+  const bool all = f.target == scene::FollowTarget::All;
+  if (all || f.target == scene::FollowTarget::Beanies)
+    for (const Eigen::Vector2d& b : s.beanies) e.add(b.x() + o.x(), b.y() + o.y(), pad);
+  if (f.target == scene::FollowTarget::Beanie && f.index < static_cast<int>(s.beanies.size()))
+    e.add(s.beanies[f.index].x() + o.x(), s.beanies[f.index].y() + o.y(), pad);
+  if (f.target == scene::FollowTarget::Centroid && !s.beanies.empty()) {
+    Eigen::Vector2d c(0, 0);
+    for (const Eigen::Vector2d& b : s.beanies) c += b;
+    c /= static_cast<double>(s.beanies.size());
+    e.add(c.x() + o.x(), c.y() + o.y(), pad);
+  }
+  // a pushed platform's origin while it is near the beanies (within 2.5 × their size, at
+  // least 3 bodies): farther off it would shrink them to dots, and the grid shows its motion
+  if (all && platform_moves_ && e.valid()) {
+    const double size = std::max(std::hypot(e.width(), e.height()) / 2, 3 * body_);
+    const double dx = o.x() - 0.5 * (e.xmin + e.xmax), dy = o.y() - 0.5 * (e.ymin + e.ymax);
+    if (std::hypot(dx, dy) <= 2.5 * size) e.add(o.x(), o.y(), pad);
+  }
+  if (f.target == scene::FollowTarget::Platform) e.add(o.x(), o.y(), pad);
+  if (f.target == scene::FollowTarget::Platform && view_.plate_w > 0) {
+    e.add(o.x() - 0.5 * view_.plate_w, o.y() - 0.5 * view_.plate_h);
+    e.add(o.x() + 0.5 * view_.plate_w, o.y() + 0.5 * view_.plate_h);
+  }
+  return e;
+}
+
+WorldRect BeanieView::camera(double t, const BeanieSample& s) const {
   const double aspect = static_cast<double>(width_) / height_;
   const scene::CameraSpec& v = view_.camera;
-  const double min_span = v.span > 0 ? v.span : 6 * body_;
-  if (v.mode == scene::CameraMode::Fixed) return centredRect(v.center_x, v.center_y, min_span, aspect);
-  if (v.mode == scene::CameraMode::Follow) {
-    // centre on the beanies' mean position, constant zoom
-    Eigen::Vector2d c(0, 0);
-    for (size_t i = 0; i < s.beanies.size(); ++i) c += toView(s, static_cast<int>(i));
-    c /= static_cast<double>(s.beanies.size());
-    return centredRect(c.x(), c.y(), min_span, aspect);
+  const double least = v.span > 0 ? v.span : 6 * body_;
+  if (v.mode == scene::CameraMode::Fixed) return centredRect(v.center_x, v.center_y, least, aspect);
+  if (v.mode == scene::CameraMode::Fit) {
+    Extent e = platform_frame_ ? extents_.relative : extents_.world;
+    if (!e.valid()) e.add(toView(s, 0).x(), toView(s, 0).y());
+    e.add(Extent{e.xmin - 1.5 * body_, e.xmax + 1.5 * body_, e.ymin - 1.5 * body_, e.ymax + 1.5 * body_});
+    return fitRect(e, aspect, 0.04, least);
   }
-  Extent e = platform_frame_ ? extents_.relative : extents_.world;
-  if (!e.valid()) e.add(toView(s, 0).x(), toView(s, 0).y());
-  e.add(Extent{e.xmin - 1.5 * body_, e.xmax + 1.5 * body_, e.ymin - 1.5 * body_, e.ymax + 1.5 * body_});
-  return fitRect(e, aspect, 0.04, min_span);
+  // group and follow: from the smoothed track of the run, or from this sample alone when there
+  // was no pre-pass
+  CameraTrack alone;
+  const CameraTrack* track = &track_;
+  if (track_.empty()) {
+    BeaniePlaces at{s.t, s.platform, {}};
+    for (const sim::BeaniePose& b : s.beanies) at.beanies.emplace_back(b.x, b.y);
+    alone.add(s.t, subject(at));
+    alone.solve(0);
+    track = &alone;
+  }
+  // a lone beanie (a box of 3 bodies) fills most of a view 4.5 bodies high
+  constexpr double kMargin = 0.1;  // of the subject's size, on every side
+  if (v.mode == scene::CameraMode::Group) return track->rect(t, aspect, kMargin, v.span > 0 ? v.span : 4.5 * body_);
+  // follow: centred, at the zoom the subject needs at its largest
+  const Vec2 c = track->centre(t);
+  const double span = v.span > 0 ? v.span : std::max(least, track->largestSpan(aspect, kMargin));
+  return centredRect(c.x, c.y, span, aspect);
 }
 
 namespace {
@@ -99,13 +163,13 @@ bool covers(const WorldRect& outer, const WorldRect& inner) {
 }  // namespace
 
 void BeanieView::drawPlatform(Panel& p, const BeanieSample& s) const {
-  // the plate covers every place the beanies visit on it, plus a margin, and moves with x_p
+  // the plate moves with x_p: a rectangle of [platform] size centred on its origin, or without
+  // a size an unbounded plate under the whole view; its grid shows the recoil
   const Eigen::Vector2d o = platformOffset(s.platform);
-  Extent rel = extents_.relative;
-  for (const sim::BeaniePose& b : s.beanies) rel.add(b.x, b.y);
-  const double margin = 2.5 * body_;
-  const WorldRect plate{rel.xmin - margin + o.x(), rel.xmax + margin + o.x(),
-                        rel.ymin - margin + o.y(), rel.ymax + margin + o.y()};
+  const bool bounded = view_.plate_w > 0 && view_.plate_h > 0;
+  const WorldRect plate = bounded ? WorldRect{o.x() - 0.5 * view_.plate_w, o.x() + 0.5 * view_.plate_w,
+                                              o.y() - 0.5 * view_.plate_h, o.y() + 0.5 * view_.plate_h}
+                                  : grown(p.world, 0.05 * (p.world.ymax - p.world.ymin));
   const Color fill = toColor(view_.platform);
   Polygon rect;
   rect.points = {{float(plate.xmin), float(plate.ymin)}, {float(plate.xmax), float(plate.ymin)},
@@ -118,19 +182,44 @@ void BeanieView::drawPlatform(Panel& p, const BeanieSample& s) const {
   } else {
     p.items.emplace_back(rect);
   }
-  // a grid fixed to the plate: its motion is the platform's recoil. Only the part in view is
-  // drawn, and no minor line under a major one (long thin lines are most of llvmpipe's work)
+  // a grid fixed to the plate. Only the part in view is drawn, and no minor line under a major
+  // one (long thin lines are most of llvmpipe's work)
   const double span = p.world.ymax - p.world.ymin;
   const double step = niceStep(span, 10);
   const WorldRect seen = intersect(plate, grown(p.world, 0.02 * span));
   addGrid(p.items, seen, step, o.x(), o.y(), mix(fill, palette::kInk, 0.12f), 1.0f * pt_, 5);
   addGrid(p.items, seen, step * 5, o.x(), o.y(), mix(fill, palette::kInk, 0.25f), 1.6f * pt_);
+  if (!bounded) return;
   Polyline border;
   border.points = rect.points;
   border.closed = true;
   border.color = mix(fill, palette::kInk, 0.45f);
   border.width_px = 2.0f * pt_;
   p.items.emplace_back(std::move(border));
+}
+
+void BeanieView::drawPlatformMark(Panel& p, const BeanieSample& s) const {
+  // the platform's origin (the point x_p, where its centre of mass starts relative to the
+  // beanies) as a ringed cross, so that how far it recoils shows against the beanies
+  const Eigen::Vector2d o = platformOffset(s.platform);
+  const Color ink = mix(toColor(view_.platform), palette::kInk, 0.7f);
+  Disc ring;
+  ring.center = {float(o.x()), float(o.y())};
+  ring.radius = 7.0f * pt_;
+  ring.radius_px = true;
+  ring.fill = toColor(view_.platform);
+  ring.outline = ink;
+  ring.outline_px = 1.8f * pt_;
+  p.items.emplace_back(ring);
+  const double px_per_unit = p.viewport.h / (p.world.ymax - p.world.ymin);
+  const double h = 11.0 * pt_ / px_per_unit;
+  for (const auto& [dx, dy] : {std::pair{h, 0.0}, std::pair{0.0, h}}) {
+    Polyline l;
+    l.points = {{float(o.x() - dx), float(o.y() - dy)}, {float(o.x() + dx), float(o.y() + dy)}};
+    l.color = ink;
+    l.width_px = 1.8f * pt_;
+    p.items.emplace_back(std::move(l));
+  }
 }
 
 void BeanieView::drawTrails(Panel& p, const BeanieHistory& h, double t) const {
@@ -140,6 +229,14 @@ void BeanieView::drawTrails(Panel& p, const BeanieHistory& h, double t) const {
   const size_t last = h.countUpTo(t);
   const size_t first = window > 0 ? h.firstFrom(t - window) : 0;
   if (last < first + 2) return;
+  if (platform_moves_ && !platform_frame_) {
+    // the platform origin's path, thin and grey: its recoil
+    Polyline l;
+    for (size_t k = first; k < last; ++k) l.points.push_back({float(h[k].platform.x()), float(h[k].platform.y())});
+    l.color = mix(ground(), palette::kInk, 0.45f);
+    l.width_px = 1.4f * pt_;
+    p.items.emplace_back(std::move(l));
+  }
   for (size_t i = 0; i < wheel_a_.size(); ++i) {
     Polyline l;
     l.points.reserve(last - first);
@@ -232,7 +329,7 @@ void BeanieView::fillOverlay(Frame& f, const BeanieSample& s) const {
   Overlay& o = f.overlay;
   o.visible = true;
   o.title = title_.empty() ? "ambient" : title_;
-  o.font_px = std::max(12.0f, 20 * pt_);
+  o.font_px = overlayFontPx(pt_);
   o.lines.push_back("t = " + fixed(s.t, 2) + " s");
   const size_t n = std::min<size_t>(s.beanies.size(), 4);
   for (size_t i = 0; i < n; ++i) {
@@ -252,9 +349,10 @@ Frame BeanieView::build(const BeanieHistory& h, double t) const {
   f.background = toColor(view_.background);
   Panel p;
   p.viewport = {0, 0, float(width_), float(height_)};
-  p.world = camera(s);
+  p.world = camera(t, s);
   if (layer(scene::Layer::Platform)) drawPlatform(p, s);
   if (layer(scene::Layer::Trail)) drawTrails(p, h, t);
+  if (layer(scene::Layer::Platform) && platform_moves_) drawPlatformMark(p, s);
   if (layer(scene::Layer::Ghosts)) drawGhosts(p, h, t);
   if (layer(scene::Layer::Beanie)) {
     for (size_t i = 0; i < s.beanies.size(); ++i) {

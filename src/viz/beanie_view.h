@@ -11,6 +11,7 @@
 #include "scene/scene_spec.h"
 #include "sim/beanie_system.h"
 #include "viz/camera.h"
+#include "viz/camera_track.h"
 #include "viz/frame.h"
 #include "viz/history.h"
 
@@ -26,10 +27,19 @@ struct BeanieSample {
 BeanieSample sampleBeanies(const sim::BeanieSystem& system, double t, const Eigen::VectorXd& y);
 using BeanieHistory = History<BeanieSample>;
 
-// the region a run visits, gathered in a cheap pre-pass so the camera can stay still
+// the places of one sample: what the cameras need of it
+struct BeaniePlaces {
+  double t = 0;                           // s
+  Eigen::Vector2d platform{0, 0};         // world
+  std::vector<Eigen::Vector2d> beanies;   // centres, relative to the platform
+};
+
+// the region a run visits and where everything is at each sample, gathered in a cheap pre-pass
+// so that the fit camera can stay still and the group camera can look ahead
 struct BeanieExtents {
   Extent world;     // beanie centres, world frame
   Extent relative;  // beanie centres, platform frame
+  std::vector<BeaniePlaces> places;  // in time order
   void add(const BeanieSample& s);
 };
 
@@ -40,8 +50,10 @@ class BeanieView {
   BeanieView(const scene::ViewSpec& view, const sim::BeanieSystemSpec& model, std::string title,
              double scale, int width, int height);
 
-  // the pre-pass result: fixes the "fit" camera and the plate size
+  // the pre-pass result: fixes the "fit" camera and the group camera's track
   void setExtents(const BeanieExtents& extents);
+  // the camera's rectangle at time t (sample s at t)
+  WorldRect camera(double t, const BeanieSample& s) const;
   // the picture at time t, which `history` must hold a sample at; trails and ghosts are its
   // samples up to t
   Frame build(const BeanieHistory& history, double t) const;
@@ -49,7 +61,8 @@ class BeanieView {
  private:
   Eigen::Vector2d toView(const BeanieSample& s, int i) const;        // beanie centre in the view frame
   Eigen::Vector2d platformOffset(const Eigen::Vector2d& platform) const;  // plate origin in the view frame
-  WorldRect camera(const BeanieSample& s) const;
+  Extent subject(const BeaniePlaces& s) const;  // what group and follow keep in view
+  void drawPlatformMark(Panel& p, const BeanieSample& s) const;
   void drawPlatform(Panel& p, const BeanieSample& s) const;
   void drawTrails(Panel& p, const BeanieHistory& h, double t) const;
   void drawGhosts(Panel& p, const BeanieHistory& h, double t) const;
@@ -66,6 +79,9 @@ class BeanieView {
   float pt_;                                   // px per point
   double body_;                                // body length scale, world units
   BeanieExtents extents_;
+  CameraTrack track_;           // the subject over extents_.places, smoothed
+  size_t tracked_ = 0;          // extents_.places [0, tracked_) are in track_
+  bool platform_moves_;         // free or tethered: the platform is an agent
 };
 
 }  // namespace ambient::viz

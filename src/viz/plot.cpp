@@ -134,8 +134,8 @@ void addSeries(std::vector<Item>& items, std::vector<Vec2>& samples, const PlotS
       d.radius = s.marker_pt * m.pt;
       d.radius_px = true;
       d.fill = s.color;
-      d.outline = {1, 1, 1, 1};
-      d.outline_px = 0.5f * m.pt;
+      d.outline = s.marker_edge;
+      d.outline_px = s.marker_edge_pt * m.pt;
       items.push_back(d);
     }
     // samples along the drawn path, about every half a legend line
@@ -154,14 +154,41 @@ void addSeries(std::vector<Item>& items, std::vector<Vec2>& samples, const PlotS
   flush();
 }
 
-// the box a mark's label takes at the top of the data area, beside the line
-PixelRect markLabelBox(const PlotMark& mk, const Mapping& map, const Metrics& m, Vec2& pos, Vec2& anchor) {
+// how many of `samples` (px) lie within `pad` of the box
+long samplesNear(const PixelRect& box, const std::vector<Vec2>& samples, float pad) {
+  long n = 0;
+  for (const Vec2& q : samples)
+    if (q.x >= box.x - pad && q.x <= box.x + box.w + pad && q.y >= box.y - pad && q.y <= box.y + box.h + pad) ++n;
+  return n;
+}
+
+// The box a mark's label takes beside its line, clear of the data: at the top right of the
+// line if that is free, else the top left, then lower down, right before left, in steps of a
+// text line; when no place is free, the one nearest the fewest samples. `pad` (px) keeps it
+// clear of markers around the samples.
+PixelRect markLabelBox(const PlotMark& mk, const Mapping& map, const Metrics& m,
+                       const std::vector<Vec2>& samples, float pad, Vec2& pos, Vec2& anchor) {
   const float w = richTextWidth(mk.label, m.tick_font), h = m.tick_font;
   const float x = map.px(map.x.toAxis(mk.x)), gap = 0.4f * m.tick_font;
-  const bool left = x + gap + w > map.area.x + map.area.w;
-  pos = {left ? x - gap : x + gap, map.area.y + 0.3f * m.tick_font};
-  anchor = {left ? 1.0f : 0.0f, 0};
-  return {left ? pos.x - w : pos.x, pos.y, w, h};
+  const bool right_fits = x + gap + w <= map.area.x + map.area.w;
+  const bool left_fits = x - gap - w >= map.area.x;
+  PixelRect best{};
+  long best_n = -1;
+  const float top = map.area.y + 0.3f * m.tick_font, bottom = map.area.y + map.area.h - 1.3f * m.tick_font;
+  for (float y = top; y <= std::max(top, bottom); y += m.tick_font) {
+    for (const bool left : {false, true}) {
+      if (left ? !left_fits && right_fits : !right_fits) continue;
+      const PixelRect box{left ? x - gap - w : x + gap, y, w, h};
+      const long n = samplesNear(box, samples, pad);
+      if (best_n < 0 || n < best_n) {
+        best_n = n, best = box;
+        pos = {left ? x - gap : x + gap, y};
+        anchor = {left ? 1.0f : 0.0f, 0};
+      }
+      if (n == 0) return best;
+    }
+  }
+  return best;
 }
 
 }  // namespace
@@ -225,11 +252,14 @@ PlotArea drawPlot(Frame& frame, const PixelRect& rect, const Plot& plot, float p
   chrome.clip = false;
   plot_detail::addAxesChrome(chrome.items, map, xt, yt, plot.axes, rect, m);
   std::vector<PixelRect> avoid;
+  float marker_px = 0;  // the largest marker radius, px
+  for (const PlotSeries& ps : plot.series)
+    if (ps.markers) marker_px = std::max(marker_px, (ps.marker_pt + ps.marker_edge_pt) * m.pt);
   for (const PlotMark& mk : plot.marks) {
     const double ax = map.x.toAxis(mk.x);
     if (mk.label.empty() || !std::isfinite(ax) || ax < map.x.lo || ax > map.x.hi) continue;
     Vec2 pos, anchor;
-    avoid.push_back(markLabelBox(mk, map, m, pos, anchor));
+    avoid.push_back(markLabelBox(mk, map, m, samples, marker_px + 1, pos, anchor));
     addRichText(chrome.items, mk.label, pos, m.tick_font, mk.color, anchor);
   }
   if (plot.axes.legend) plot_detail::addLegend(chrome.items, plot, map, samples, avoid, m);

@@ -22,6 +22,8 @@ struct PlotSeries {
   bool markers = false;              // a disc at each point
   float width_pt = 1.6f;             // line width, points (px = pt * px_per_pt)
   float marker_pt = 3.0f;            // marker radius, points
+  Color marker_edge{1, 1, 1, 1};     // ring around each marker
+  float marker_edge_pt = 0.5f;       // its width, points
   bool dashed = false;
 };
 

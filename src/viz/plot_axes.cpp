@@ -163,8 +163,15 @@ void addAxesChrome(std::vector<Item>& items, const Mapping& map, const Ticks& xt
     const float x = r.x - m.tick_len - m.tick_pad - yt.label_extent - m.label_pad - m.label_font;
     addRichText(items, axes.ylabel, {std::max(x, rect.x), cy}, m.label_font, ink, {0.5f, 0}, true);
   }
-  if (!axes.title.empty())
-    addRichText(items, axes.title, {cx, r.y - m.title_pad}, m.title_font, ink, {0.5f, 1});
+  if (!axes.title.empty()) {
+    // centred over the frame, but inside the plot's rectangle: a title wider than it is set
+    // smaller, one near an edge slides inwards
+    const float room = 0.98f * rect.w, wide = richTextWidth(axes.title, m.title_font);
+    const float font = wide > room ? m.title_font * room / wide : m.title_font;
+    const float half = 0.5f * std::min(wide, room);
+    const float x = std::clamp(cx, rect.x + half, rect.x + rect.w - half);
+    addRichText(items, axes.title, {x, r.y - m.title_pad}, font, ink, {0.5f, 1});
+  }
 }
 
 void addTickGrid(std::vector<Item>& items, const Mapping& map, const Ticks& xt, const Ticks& yt,

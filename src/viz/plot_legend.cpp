@@ -83,8 +83,8 @@ void addHandle(std::vector<Item>& items, const Entry& e, float x0, float len, fl
     d.radius = s.marker_pt * m.pt;
     d.radius_px = true;
     d.fill = s.color;
-    d.outline = {1, 1, 1, 1};
-    d.outline_px = 0.5f * m.pt;
+    d.outline = s.marker_edge;
+    d.outline_px = s.marker_edge_pt * m.pt;
     items.push_back(d);
   }
 }

@@ -31,8 +31,11 @@ inline constexpr Color kMuted{0.45f, 0.46f, 0.50f, 1};      // secondary text, t
 inline constexpr Color kGrid{0.86f, 0.86f, 0.88f, 1};       // plot grid lines
 inline constexpr Color kPositive{0.84f, 0.15f, 0.16f, 1};   // counter-clockwise vortices
 inline constexpr Color kNegative{0.12f, 0.35f, 0.75f, 1};   // clockwise vortices
-inline constexpr Color kStart{0.17f, 0.63f, 0.17f, 1};      // initial positions
-inline constexpr Color kEnd{0.84f, 0.15f, 0.16f, 1};        // final positions
+// start and end markers: white ringed in ink and ink ringed in white, so that they never read
+// as an agent (whose colours are hues)
+inline constexpr Color kStart{1, 1, 1, 1};                    // initial positions (ink ring)
+inline constexpr Color kEnd{0.13f, 0.13f, 0.15f, 1};          // final positions (white ring)
+inline constexpr Color kHighlight{0.84f, 0.15f, 0.16f, 1};    // the current point of a curve
 }  // namespace palette
 
 // Pixel sizes scale with the image: 1 "point" is height/1080 px times the scene's scale.
@@ -41,6 +44,10 @@ struct Scale {
   float operator()(float pt) const { return pt * px_per_pt; }
 };
 Scale scaleFor(int height, double user_scale);
+
+// the overlay box's font: 20 pt, so that the box is the same fraction of any frame (at least
+// 8 px, the smallest size that still reads: only frames under ~430 px high keep a larger box)
+inline float overlayFontPx(float px_per_pt) { return px_per_pt * 20 > 8 ? px_per_pt * 20 : 8; }
 
 // "t = 12.50 s" style number formatting with a fixed number of decimals
 std::string fixed(double x, int decimals);

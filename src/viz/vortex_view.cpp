@@ -10,8 +10,13 @@
 
 namespace ambient::viz {
 
-void VortexExtents::add(const sim::VortexState& s) {
-  body.add(s.centre().real(), s.centre().imag());
+void VortexExtents::add(double t, const sim::VortexState& s) {
+  const double cx = s.centre().real(), cy = s.centre().imag(), R = s.radius();
+  body.add(cx, cy);
+  VortexPlaces at{t, cx, cy, R, {}};
+  for (int k = 0; k < s.size(); ++k)
+    if (std::hypot(s.x()[k] - cx, s.y()[k] - cy) <= kNearRadii * R) at.near.add(s.x()[k], s.y()[k]);
+  places.push_back(at);
 }
 
 VortexView::VortexView(const scene::ViewSpec& view, const sim::EjectionSpec& ejection,
@@ -31,7 +36,32 @@ bool VortexView::layer(scene::Layer l) const {
   return view_.layers.has(l);
 }
 
-void VortexView::setExtents(const VortexExtents& e) { extents_ = e; }
+void VortexView::setExtents(const VortexExtents& e) {
+  // the track takes the places it has not seen (a viewer's run grows); another run starts anew
+  const bool same_run = tracked_ <= e.places.size() &&
+                        (tracked_ == 0 || e.places[tracked_ - 1].t == extents_.places[tracked_ - 1].t);
+  if (!same_run) {
+    track_.clear();
+    tracked_ = 0;
+  }
+  extents_ = e;
+  for (; tracked_ < extents_.places.size(); ++tracked_)
+    track_.add(extents_.places[tracked_].t, subject(extents_.places[tracked_]));
+  track_.solve(view_.camera.smoothing_sim);
+}
+
+Extent VortexView::subject(const VortexPlaces& at) const {
+  // the cylinder with a radius of flow around it, and (all) the vortices near it with room for
+  // their discs; the body frame puts the cylinder at the origin
+  const double sx = body_frame_ ? at.cx : 0, sy = body_frame_ ? at.cy : 0;
+  Extent e;
+  e.add(at.cx - sx, at.cy - sy, 2 * at.radius);
+  if (view_.camera.follow.target == scene::FollowTarget::All && at.near.valid()) {
+    e.add(at.near.xmin - sx, at.near.ymin - sy, 0.3 * at.radius);
+    e.add(at.near.xmax - sx, at.near.ymax - sy, 0.3 * at.radius);
+  }
+  return e;
+}
 
 Vec2 VortexView::toView(double x, double y, const sim::VortexState& s) const {
   // the body frame translates with the body (it does not rotate)
@@ -52,19 +82,36 @@ std::vector<Vec2> bodyPath(const VortexHistory& h, size_t last) {
 
 }  // namespace
 
-WorldRect VortexView::camera(const sim::VortexState& s, double aspect) const {
+WorldRect VortexView::camera(double t, const sim::VortexState& s, double aspect) const {
   const double R = s.radius();
   const scene::CameraSpec& v = view_.camera;
   const double span = v.span > 0 ? v.span : 0;
-  if (body_frame_) return centredRect(0, 0, span > 0 ? span : 10 * R, aspect);
-  if (v.mode == scene::CameraMode::Fixed) return centredRect(v.center_x, v.center_y, span > 0 ? span : 10 * R, aspect);
-  if (v.mode == scene::CameraMode::Follow)
-    return centredRect(s.centre().real(), s.centre().imag(), span > 0 ? span : 10 * R, aspect);
-  // fit: the body's whole path with room for the flow around it
-  Extent e = extents_.body;
-  e.add(s.centre().real(), s.centre().imag());
-  e.add(Extent{e.xmin - 3 * R, e.xmax + 3 * R, e.ymin - 3 * R, e.ymax + 3 * R});
-  return fitRect(e, aspect, 0.0, span > 0 ? span : 8 * R);
+  if (v.mode == scene::CameraMode::Fixed)
+    return body_frame_ ? centredRect(0, 0, span > 0 ? span : 10 * R, aspect)
+                       : centredRect(v.center_x, v.center_y, span > 0 ? span : 10 * R, aspect);
+  if (v.mode == scene::CameraMode::Fit) {
+    if (body_frame_) return centredRect(0, 0, span > 0 ? span : 10 * R, aspect);
+    // the body's whole path with room for the flow around it
+    Extent e = extents_.body;
+    e.add(s.centre().real(), s.centre().imag());
+    e.add(Extent{e.xmin - 3 * R, e.xmax + 3 * R, e.ymin - 3 * R, e.ymax + 3 * R});
+    return fitRect(e, aspect, 0.0, span > 0 ? span : 8 * R);
+  }
+  // group and follow: the smoothed track of the run, or this state alone without a pre-pass
+  CameraTrack alone;
+  const CameraTrack* track = &track_;
+  if (track_.empty()) {
+    VortexExtents here;
+    here.add(t, s);
+    alone.add(t, subject(here.places.front()));
+    alone.solve(0);
+    track = &alone;
+  }
+  constexpr double kMargin = 0.08;  // of the subject's size, on every side
+  const double least = span > 0 ? span : 6 * R;
+  if (v.mode == scene::CameraMode::Group) return track->rect(t, aspect, kMargin, least);
+  const Vec2 c = track->centre(t);
+  return centredRect(c.x, c.y, span > 0 ? span : std::max(least, track->largestSpan(aspect, kMargin)), aspect);
 }
 
 void VortexView::drawFlow(Panel& p, const sim::VortexState& s) const {
@@ -155,7 +202,8 @@ void VortexView::drawBody(Panel& p, const sim::VortexState& s) const {
 
 void VortexView::drawPath(Panel& p, const VortexHistory& h, size_t last,
                           const sim::VortexState& s) const {
-  // the body's path over samples [0, last), green where it started, red where it is now
+  // the body's path over samples [0, last), a white ringed dot where it started, an ink dot where it
+  // is now (no agent hue)
   const std::vector<Vec2> body_path = bodyPath(h, last);
   if (body_path.size() >= 2 && !body_frame_) {
     Polyline l;
@@ -171,7 +219,11 @@ void VortexView::drawPath(Panel& p, const VortexHistory& h, size_t last,
   start.radius = now.radius = 4.5f * pt_;
   start.radius_px = now.radius_px = true;
   start.fill = palette::kStart;
+  start.outline = palette::kEnd;
+  start.outline_px = 1.8f * pt_;
   now.fill = palette::kEnd;
+  now.outline = palette::kStart;
+  now.outline_px = 1.2f * pt_;
   p.items.emplace_back(start);
   p.items.emplace_back(now);
 }
@@ -210,7 +262,7 @@ Frame VortexView::build(const VortexHistory& history, double t) const {
   f.background = toColor(view_.background);
   Panel p;
   p.viewport = {0, 0, float(width_), float(height_)};
-  p.world = camera(s, double(width_) / height_);
+  p.world = camera(t, s, double(width_) / height_);
   drawPanel(p, history, t);
   f.panels.push_back(std::move(p));
   if (layer(scene::Layer::Colorbar) && layer(scene::Layer::Flow) && speed_range_.first > 0) {
@@ -222,9 +274,9 @@ Frame VortexView::build(const VortexHistory& history, double t) const {
     Overlay& o = f.overlay;
     o.visible = true;
     o.title = title_.empty() ? "ambient" : title_;
-    o.font_px = std::max(12.0f, 20 * pt_);
+    o.font_px = overlayFontPx(pt_);
     const sim::VortexDiagnostics d = s.diagnostics();
-    o.lines.push_back("t = " + fixed(t, 2));
+    o.lines.push_back("t = " + fixed(t, 2) + " s");
     o.lines.push_back("vortices: " + std::to_string(s.size()));
     o.lines.push_back("U = (" + fixed(d.u, 4) + ", " + fixed(d.v, 4) + ")");
   }

@@ -1,7 +1,7 @@
 #pragma once
 // Drawing the cylinder among point vortices: normalized flow arrows, optional streamlines,
 // vortex trails, vortices coloured by sign (red counter-clockwise, blue clockwise) and sized by
-// |κ|, the body with a heading mark, its path with start (green) and current (red) markers.
+// |κ|, the body with a heading mark, its path with start (white, ringed) and current (ink) markers.
 // The picture at t is built from the run's history (the animation owns it): the trails and the
 // path are the samples before t.
 #include <string>
@@ -10,15 +10,25 @@
 #include "scene/scene_spec.h"
 #include "sim/vortex_system.h"
 #include "viz/camera.h"
+#include "viz/camera_track.h"
 #include "viz/frame.h"
 #include "viz/history.h"
 
 namespace ambient::viz {
 
-// the region a run visits, from a cheap pre-pass
+// where the cylinder and the vortices near it are at one sample
+struct VortexPlaces {
+  double t = 0;        // s
+  double cx = 0, cy = 0, radius = 1;  // the cylinder, world
+  Extent near;         // the vortices within kNearRadii radii of its centre, world
+};
+inline constexpr double kNearRadii = 5;
+
+// the region a run visits and the places at each sample, from a cheap pre-pass
 struct VortexExtents {
   Extent body;      // body centres
-  void add(const sim::VortexState& s);
+  std::vector<VortexPlaces> places;  // in time order
+  void add(double t, const sim::VortexState& s);
 };
 
 // one instant of a vortex run
@@ -41,7 +51,8 @@ class VortexView {
   Frame build(const VortexHistory& history, double t) const;
   // one panel of the picture into `viewport` (px) of a larger figure, with a camera rect
   void drawPanel(Panel& p, const VortexHistory& history, double t) const;
-  WorldRect camera(const sim::VortexState& s, double aspect) const;
+  // the camera at time t (state s at t) for a panel of `aspect` (width / height)
+  WorldRect camera(double t, const sim::VortexState& s, double aspect) const;
   // line widths and marker sizes in px per point (default: from the frame height)
   void setPointScale(float px_per_pt) { pt_ = px_per_pt; }
   // the speed range of the last arrow field drawn (for a colour bar)
@@ -56,6 +67,7 @@ class VortexView {
   void drawPath(Panel& p, const VortexHistory& h, size_t last, const sim::VortexState& s) const;
   void drawTarget(Panel& p, const sim::VortexState& s) const;
   Vec2 toView(double x, double y, const sim::VortexState& s) const;
+  Extent subject(const VortexPlaces& at) const;  // what group and follow keep in view
 
   scene::ViewSpec view_;
   sim::EjectionSpec ejection_;
@@ -64,6 +76,8 @@ class VortexView {
   float pt_;
   bool body_frame_;
   VortexExtents extents_;
+  CameraTrack track_;      // the subject over extents_.places, smoothed
+  size_t tracked_ = 0;     // extents_.places [0, tracked_) are in track_
   mutable std::pair<double, double> speed_range_{0, 0};
 };
 
