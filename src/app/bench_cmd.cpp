@@ -7,6 +7,8 @@
 
 #include "app/commands.h"
 #include "app/errors.h"
+#include "app/signals.h"
+#include "bench/soak_bench.h"
 #include "viewer/session_bench.h"
 
 namespace ambient::app {
@@ -49,6 +51,10 @@ int runBench(const BenchArgs& a) {
   if (a.what == BenchWhat::View) {
     benchView();
     return kOk;
+  }
+  if (a.what == BenchWhat::Soak) {
+    const bool stopped = bench::benchSoak({a.scene.empty() ? defaultScenePath() : a.scene, a.video_s, a.width, a.height});
+    return stopped ? 128 + stopSignal() : kOk;
   }
   const auto wants = [&](BenchWhat w) { return a.what == BenchWhat::All || a.what == w; };
   bench::BenchOptions o = a;

@@ -59,9 +59,10 @@ struct CompareArgs {
 };
 int runCompare(const CompareArgs& args);
 
-enum class BenchWhat { All, Render, Still, Sweep, Vortex, View };  // View: not part of All
+enum class BenchWhat { All, Render, Still, Sweep, Vortex, View, Soak };  // View, Soak: not part of All
 struct BenchArgs : bench::BenchOptions {
   BenchWhat what = BenchWhat::All;  // scene: empty = the default scene
+  double video_s = 600;             // soak: seconds of video
 };
 int runBench(const BenchArgs& args);
 

@@ -106,8 +106,9 @@ CLI::App* addBench(CLI::App& app, BenchArgs& a) {
                                                   {"still", BenchWhat::Still},
                                                   {"sweep", BenchWhat::Sweep},
                                                   {"vortex", BenchWhat::Vortex},
-                                                  {"view", BenchWhat::View}};
-  c->add_option("what", a.what, "all | render | still | sweep | vortex | view (view: not part of all)")
+                                                  {"view", BenchWhat::View},
+                                                  {"soak", BenchWhat::Soak}};
+  c->add_option("what", a.what, "all | render | still | sweep | vortex | view | soak (view, soak: not part of all)")
       ->transform(CLI::CheckedTransformer(whats, CLI::ignore_case));
   c->add_option("--frames", a.frames, "Frames of the render benchmark (default 300)");
   c->add_option("--repeat", a.repeat, "Runs of the end-to-end and x264-alone timings; the best of each is kept, and each pair's ratio reported (default 3)")
@@ -117,6 +118,8 @@ CLI::App* addBench(CLI::App& app, BenchArgs& a) {
   c->add_option("--scene", a.scene, "Scene to render (default: the default scene)");
   c->add_option("--preset", a.preset, "x264 preset (default veryfast)");
   c->add_option("--crf", a.crf, "x264 crf (default 20)");
+  c->add_option("--video-seconds", a.video_s, "Soak benchmark: seconds of video (default 600)")
+      ->check(CLI::Range(1.0, 3600.0));
   return c;
 }
 
