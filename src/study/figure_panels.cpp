@@ -46,18 +46,19 @@ bool coincide(const viz::PlotSeries& a, const viz::PlotSeries& b, double tol) {
 
 void mergeCoincidentSeries(viz::Plot& plot, const std::vector<std::string>& names,
                            const std::vector<int>& group) {
-  // a line hidden under another one gets no legend entry of its own: the visible one's entry
-  // names both ("x_c = y_c"), and the hidden one takes its colour (it is drawn on top)
+  // a line hidden under another one (within about a line's width: 1 % of the y range) gets no
+  // legend entry of its own: the visible one's entry names both ("x_c ≈ y_c"), and the hidden
+  // one takes its colour (it is drawn on top)
   double lo = INFINITY, hi = -INFINITY;
   for (const viz::PlotSeries& s : plot.series)
     for (double y : s.y)
       if (std::isfinite(y)) lo = std::min(lo, y), hi = std::max(hi, y);
-  const double tol = hi > lo ? 2e-3 * (hi - lo) : 0;
+  const double tol = hi > lo ? 1e-2 * (hi - lo) : 0;
   for (size_t j = 0; j < plot.series.size(); ++j)
     for (size_t k = 0; k < j; ++k) {
       viz::PlotSeries &a = plot.series[k], &b = plot.series[j];
       if (group[k] != group[j] || a.label.empty() || b.label.empty() || !coincide(a, b, tol)) continue;
-      a.label += " = " + names[j];
+      a.label += " ≈ " + names[j];
       b.label.clear();
       b.color = a.color;
       break;

@@ -31,9 +31,9 @@ struct PanelPlot {
   }
 };
 
-// Series of one group (a run) that lie on top of each other (every y within 0.2 % of the
-// plot's y range) share one legend entry, "x_c = y_c" (names: per series, its name in the
-// entry), and one colour; the hidden series keeps its data.
+// Series of one group (a run) that lie on top of each other (every y within 1 % of the plot's
+// y range) share one legend entry, "x_c ≈ y_c" (names: per series, its name in the entry), and
+// one colour; the hidden series keeps its data.
 void mergeCoincidentSeries(viz::Plot& plot, const std::vector<std::string>& names,
                            const std::vector<int>& group);
 

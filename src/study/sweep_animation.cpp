@@ -170,7 +170,7 @@ void SweepAnimation::addCaption(viz::Frame& f, int k) const {
   if (!o.visible) {
     o.visible = true;
     o.lines.clear();
-    o.font_px = viz::overlayFontPx(pt);
+    o.font_px = viz::overlayFontPx(f.height, pt);
   }
 }
 

@@ -329,7 +329,7 @@ void BeanieView::fillOverlay(Frame& f, const BeanieSample& s) const {
   Overlay& o = f.overlay;
   o.visible = true;
   o.title = title_.empty() ? "ambient" : title_;
-  o.font_px = overlayFontPx(pt_);
+  o.font_px = overlayFontPx(height_, pt_);
   o.lines.push_back("t = " + fixed(s.t, 2) + " s");
   const size_t n = std::min<size_t>(s.beanies.size(), 4);
   for (size_t i = 0; i < n; ++i) {

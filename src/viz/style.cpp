@@ -47,6 +47,12 @@ Scale scaleFor(int height, double user_scale) {
   return Scale{static_cast<float>(std::max(height / 1080.0, 0.5) * user_scale)};
 }
 
+float overlayFontPx(int height, float px_per_pt) {
+  // px_per_pt = max(height / 1080, 0.5) × the scene's scale: take the scale back out
+  const double frame = height / 1080.0, user_scale = px_per_pt / std::max(frame, 0.5);
+  return static_cast<float>(std::max(20 * frame * user_scale, 8.0));
+}
+
 std::string fixed(double x, int decimals) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", decimals, x == 0 ? 0.0 : x);  // no "-0.00"

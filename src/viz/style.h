@@ -45,9 +45,11 @@ struct Scale {
 };
 Scale scaleFor(int height, double user_scale);
 
-// the overlay box's font: 20 pt, so that the box is the same fraction of any frame (at least
-// 8 px, the smallest size that still reads: only frames under ~430 px high keep a larger box)
-inline float overlayFontPx(float px_per_pt) { return px_per_pt * 20 > 8 ? px_per_pt * 20 : 8; }
+// The overlay box's font for a frame `height` px high whose scaleFor() is `px_per_pt`: 20 pt of
+// the frame's own scale (height / 1080 × the scene's scale, without scaleFor's floor for thin
+// lines), so that the box is the same fraction of any frame; at least 8 px, the smallest size
+// that still reads (only frames under 432 px high keep a relatively larger box).
+float overlayFontPx(int height, float px_per_pt);
 
 // "t = 12.50 s" style number formatting with a fixed number of decimals
 std::string fixed(double x, int decimals);

@@ -274,7 +274,7 @@ Frame VortexView::build(const VortexHistory& history, double t) const {
     Overlay& o = f.overlay;
     o.visible = true;
     o.title = title_.empty() ? "ambient" : title_;
-    o.font_px = overlayFontPx(pt_);
+    o.font_px = overlayFontPx(height_, pt_);
     const sim::VortexDiagnostics d = s.diagnostics();
     o.lines.push_back("t = " + fixed(t, 2) + " s");
     o.lines.push_back("vortices: " + std::to_string(s.size()));
