@@ -84,7 +84,7 @@ TEST(Session, DraggingTheFrequencyFieldIntoTheBandRaisesTheMeanSpeed) {
   s.handle(MouseButton{0, false});
   frames(s, 2);
   EXPECT_NEAR(s.spec().beanie().platform.omega, 1.2, 0.02);
-  EXPECT_EQ(s.spec().view.camera.mode, scene::CameraMode::Follow);  // a drag on a panel is no pan of the picture
+  EXPECT_EQ(s.spec().view.camera.mode, scene::CameraMode::Group);  // the scene's: a drag on a panel is no pan
   ASSERT_TRUE(s.waitForSimulation(120));
   const double inside = lateMean(s, "xi1");
   EXPECT_GT(inside, 5 * std::abs(outside)) << "outside " << outside << " inside " << inside;
