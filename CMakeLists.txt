@@ -38,6 +38,7 @@ add_subdirectory(src/study)
 add_subdirectory(src/bench)
 add_subdirectory(src/viewer)
 add_subdirectory(src/window)
+add_subdirectory(src/web)
 add_subdirectory(src/app)
 
 option(AMBIENT_BUILD_TESTS "Build the tests" ON)

@@ -52,6 +52,19 @@ struct ViewArgs : SceneArgs {
 };
 int runView(const ViewArgs& args);
 
+struct ServeArgs : SceneArgs {
+  int port = 8080;                 // 0: any free port
+  std::string bind = "127.0.0.1";  // another address needs the token
+  std::string token;               // "" = a random one when needed
+  std::string out = "ambient-serve";  // exports and downloads
+  int width = 1280, height = 720;  // until the first page says its size
+  bool paused = false;
+  double at = 0;
+  int quality = 85;                // JPEG
+  double exit_after = 0;           // s (tests)
+};
+int runServe(const ServeArgs& args);
+
 struct CompareArgs {
   std::string expected, actual, diff;
   int max_abs = 2;
@@ -59,7 +72,7 @@ struct CompareArgs {
 };
 int runCompare(const CompareArgs& args);
 
-enum class BenchWhat { All, Render, Still, Sweep, Vortex, View };  // View: not part of All
+enum class BenchWhat { All, Render, Still, Sweep, Vortex, View, Serve };  // View, Serve: not part of All
 struct BenchArgs : bench::BenchOptions {
   BenchWhat what = BenchWhat::All;  // scene: empty = the default scene
 };

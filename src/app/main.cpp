@@ -89,6 +89,29 @@ CLI::App* addView(CLI::App& app, ViewArgs& a) {
   return c;
 }
 
+CLI::App* addServe(CLI::App& app, ServeArgs& a) {
+  auto* c = app.add_subcommand("serve", "The interactive session of `view` in a browser, rendered off-screen (headless machines)");
+  addSceneArgs(c, a);
+  c->add_option("--port", a.port, "TCP port (default 8080; 0 = any free port, printed)")->check(CLI::Range(0, 65535));
+  c->add_option("--bind", a.bind,
+                "Address to listen on (default 127.0.0.1: this machine only). Any other address "
+                "exposes the session and requires an access token in the URL");
+  c->add_option("--token", a.token, "The access token (8-128 of A-Z a-z 0-9 - _; default: random when one is needed)");
+  c->add_option("--out", a.out, "Directory of Save PNG / Render MP4 / Save as scene, offered as downloads (default ambient-serve)");
+  c->add_option("--width", a.width, "Frame width until a page says its size (default 1280)")->check(CLI::Range(16, 4096));
+  c->add_option("--height", a.height, "Frame height until a page says its size (default 720)")->check(CLI::Range(16, 4096));
+  c->add_flag("--paused", a.paused, "Start paused");
+  c->add_option("--at", a.at, "Start at this simulated time, s (default 0)")->check(CLI::NonNegativeNumber);
+  c->add_option("--quality", a.quality, "JPEG quality of the frames, 10..100 (default 85)")->check(CLI::Range(10, 100));
+  c->add_option("--exit-after", a.exit_after, "Stop after this many seconds (for scripts and tests)")
+      ->check(CLI::NonNegativeNumber);
+  c->footer("Open the printed URL in a browser; from another machine through an SSH tunnel:\n"
+            "  ssh -L 8080:localhost:8080 cluster-node   (then open http://127.0.0.1:8080/)\n"
+            "Every connected page sees and drives the same session (at most 8 at once).\n"
+            "Ctrl-C stops the server. Keys and mouse, as in the window:\n" + viewer::controlsHelp());
+  return c;
+}
+
 CLI::App* addCompare(CLI::App& app, CompareArgs& a) {
   auto* c = app.add_subcommand("compare", "Compare two PNGs; exit 0 if they match within tolerance, 1 if not");
   c->add_option("expected", a.expected, "Reference PNG")->required();
@@ -106,8 +129,9 @@ CLI::App* addBench(CLI::App& app, BenchArgs& a) {
                                                   {"still", BenchWhat::Still},
                                                   {"sweep", BenchWhat::Sweep},
                                                   {"vortex", BenchWhat::Vortex},
-                                                  {"view", BenchWhat::View}};
-  c->add_option("what", a.what, "all | render | still | sweep | vortex | view (view: not part of all)")
+                                                  {"view", BenchWhat::View},
+                                                  {"serve", BenchWhat::Serve}};
+  c->add_option("what", a.what, "all | render | still | sweep | vortex | view | serve (view, serve: not part of all)")
       ->transform(CLI::CheckedTransformer(whats, CLI::ignore_case));
   c->add_option("--frames", a.frames, "Frames of the render benchmark (default 300)");
   c->add_option("--repeat", a.repeat, "Runs of the end-to-end and x264-alone timings; the best of each is kept, and each pair's ratio reported (default 3)")
@@ -168,12 +192,14 @@ int main(int argc, char** argv) {
   SweepArgs sweep;
   CompareArgs compare;
   ViewArgs view;
+  ServeArgs serve;
   BenchArgs bench;
   SceneKeysArgs scene_keys;
   auto* c_render = addRender(app, render);
   auto* c_simulate = addSimulate(app, simulate);
   auto* c_sweep = addSweep(app, sweep);
   auto* c_view = addView(app, view);
+  auto* c_serve = addServe(app, serve);
   auto* c_compare = addCompare(app, compare);
   auto* c_bench = addBench(app, bench);
   auto* c_scene_keys = addSceneKeys(app, scene_keys);
@@ -195,6 +221,7 @@ int main(int argc, char** argv) {
     if (c_simulate->parsed()) return runSimulate(simulate);
     if (c_sweep->parsed()) return runSweep(sweep);
     if (c_view->parsed()) return runView(view);
+    if (c_serve->parsed()) return runServe(serve);
     if (c_compare->parsed()) return runCompare(compare);
     if (c_bench->parsed()) return runBench(bench);
     if (c_scene_keys->parsed()) return runSceneKeys(scene_keys);

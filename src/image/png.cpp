@@ -8,6 +8,7 @@
 #include <cmath>
 #include <csetjmp>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <vector>
 
@@ -103,6 +104,25 @@ void writePng(const Image& image, const std::string& path, PngLevel level) {
   if (!closed) throw ImageError("cannot write '" + path + "': " + std::strerror(errno));
 
   temp.commit();  // throws ImageError naming both paths
+}
+
+std::vector<uint8_t> encodePng(const Image& image, PngLevel level) {
+  if (image.empty() || image.rgba.size() != static_cast<size_t>(image.width) * image.height * 4)
+    throw ImageError("cannot encode an empty or inconsistent image as PNG");
+  std::vector<png_bytep> rows(static_cast<size_t>(image.height));
+  for (int y = 0; y < image.height; ++y) rows[static_cast<size_t>(y)] = const_cast<png_bytep>(image.pixel(0, y));
+  // a memory stream as the FILE libpng writes to
+  char* buffer = nullptr;
+  size_t size = 0;
+  std::FILE* file = open_memstream(&buffer, &size);
+  if (file == nullptr) throw ImageError("cannot encode PNG: out of memory");
+  char message[kMessageSize] = "";
+  const bool ok = writeRows(file, image, rows.data(), level, everyAlphaOpaque(image), message);
+  std::fclose(file);
+  std::vector<uint8_t> bytes(buffer, buffer + (ok ? size : 0));
+  std::free(buffer);
+  if (!ok) throw ImageError(std::string("cannot encode PNG: ") + message);
+  return bytes;
 }
 
 Image decodePng(const uint8_t* data, size_t size, const std::string& name) {

@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "image/image.h"
 #include "image/image_error.h"
@@ -20,6 +21,9 @@ enum class PngLevel {
 // temporary file is removed and ImageError (naming the path) is thrown. An existing file at
 // `path` is replaced. Throws ImageError for an empty image.
 void writePng(const Image& image, const std::string& path, PngLevel level = PngLevel::Fast);
+
+// The same bytes writePng would write, in memory (a server's response). Throws ImageError.
+std::vector<uint8_t> encodePng(const Image& image, PngLevel level = PngLevel::Fast);
 
 // Reads a PNG of any colour type and bit depth, converted to 8-bit straight-alpha RGBA.
 // Throws ImageError naming the path if the file is missing, not a valid PNG, or wider or

@@ -44,21 +44,20 @@ void timeline(Session& session, Playback& pb) {
 }
 
 void exportRow(Session& session) {
-  // files in the working directory, named by the stem field
+  // files in the export directory (view: the working directory), named by the stem field
   auto& buffer = session.exportStem();
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 10);
   ImGui::InputText("##stem", buffer.data(), buffer.size());
-  const char* stem = buffer.data();
   ImGui::SameLine();
   try {
     if (ImGui::Button("Save PNG")) {
-      session.savePng(std::string(stem) + ".png");
-      session.setMessage("wrote " + std::string(stem) + ".png");
+      session.savePng(session.exportPath(".png"));
+      session.setMessage("wrote " + session.exportPath(".png"));
     }
     ImGui::SameLine();
     if (ImGui::Button("Save as scene")) {
-      session.saveScene(std::string(stem) + ".toml");
-      session.setMessage("wrote " + std::string(stem) + ".toml");
+      session.saveScene(session.exportPath(".toml"));
+      session.setMessage("wrote " + session.exportPath(".toml"));
     }
   } catch (const std::exception& e) {
     session.setMessage(e.what());
@@ -70,7 +69,7 @@ void exportRow(Session& session) {
     ImGui::SameLine();
     ImGui::ProgressBar(v.total > 0 ? float(v.done) / float(v.total) : 0.0f, ImVec2(ImGui::GetFontSize() * 8, 0));
   } else if (ImGui::Button("Render MP4")) {
-    session.startVideo(std::string(stem) + ".mp4");
+    session.startVideo(session.exportPath(".mp4"));
   }
   const std::string msg = v.result.empty() ? session.message() : v.result;
   if (!msg.empty()) {

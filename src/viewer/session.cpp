@@ -34,7 +34,7 @@ double videoSeconds(const scene::SceneSpec& s) {
 
 Session::Session(const SessionOptions& o)
     : doc_(std::make_unique<scene::SceneDocument>(o.scene)), scene_path_(o.scene), edits_(o.sets), width_(o.width), height_(o.height),
-      ui_scale_(o.ui_scale) {
+      ui_scale_(o.ui_scale), export_dir_(o.export_dir) {
   std::lock_guard lock(imguiLock());
   spec_ = doc_->spec(edits_.overrides());
   file_time_ = fileTime(scene_path_);
@@ -379,6 +379,15 @@ void Session::saveScene(const std::string& path) const {
   std::ofstream out(path, std::ios::binary);
   out << text;
   if (!out) throw std::runtime_error("cannot write " + path);
+}
+
+std::string Session::exportPath(const std::string& extension) const {
+  std::string stem = export_stem_.data();
+  const size_t slash = stem.find_last_of('/');
+  if (slash != std::string::npos) stem = stem.substr(slash + 1);
+  stem.erase(0, stem.find_first_not_of('.'));
+  if (stem.empty()) stem = "ambient_view";
+  return export_dir_.empty() ? stem + extension : (std::filesystem::path(export_dir_) / (stem + extension)).string();
 }
 
 void Session::startVideo(const std::string& path) {

@@ -40,6 +40,7 @@ struct SessionOptions {
   float ui_scale = 1;              // panels and fonts
   bool playing = true;             // start playing
   double at = 0;                   // s, the playhead at the start
+  std::string export_dir;          // where Save PNG / Save as scene / Render MP4 write ("" = cwd)
 };
 
 // which panels are open
@@ -128,6 +129,11 @@ class Session {
   // the Playback panel's file name field (without extension), NUL-terminated
   std::array<char, 256>& exportStem() { return export_stem_; }
   void setMessage(const std::string& m) { message_ = m; }
+  // The export file for the stem field and `extension` (".png"): in the export directory, the
+  // stem reduced to its last path component without leading dots ("../x" -> "x"), so an
+  // export never leaves that directory.
+  std::string exportPath(const std::string& extension) const;
+  const std::map<std::string, std::array<float, 4>>& widgets() const { return widgets_; }
 
  private:
   void applySpec(scene::SceneSpec spec, bool restart_simulation);
@@ -194,6 +200,7 @@ class Session {
   double render_ms_ = 0;
   std::string message_;
   std::array<char, 256> export_stem_{"ambient_view"};
+  std::string export_dir_;
 };
 
 }  // namespace ambient::viewer

@@ -1,0 +1,74 @@
+#pragma once
+// Hub: the connected clients, on the network thread. It hands every client the newest frame
+// (each client has one pending slot: latest wins), routes notices to one client or all, keeps
+// the last frame for a client that joins and for /frame.png, and counts what /status shows.
+// Only the network thread calls it (the session and encoder threads post to it).
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "image/image.h"
+#include "web/shared_state.h"
+
+namespace ambient::web {
+
+class WsClient;
+
+struct EncodedFrame {
+  std::shared_ptr<const std::string> jpeg;
+  std::shared_ptr<const image::Image> image;  // what the JPEG encodes, for /frame.png
+  std::map<int, uint32_t> acks;               // client -> the newest ping this frame answers
+  uint32_t number = 0;
+};
+
+struct ServeLimits {
+  int max_clients = 8;               // WebSocket clients at once; the next gets 503
+  int max_connections = 64;          // HTTP connections at once (page, status, downloads)
+  double events_per_second = 250;    // input messages per client, on average ...
+  double event_burst = 500;          // ... with bursts of this many; the excess is dropped
+  size_t max_frame_bytes = 65536;    // a WebSocket message over this closes the connection
+                                     // (one over kMaxMessageBytes is only dropped)
+  double idle_timeout_s = 20;        // a client that answers no ping for this long is gone
+};
+
+struct HubCounters {
+  long frames_sent = 0, frames_skipped = 0;  // skipped: replaced in a slot before it was sent
+  long messages = 0, refused = 0, rate_dropped = 0, inbox_dropped = 0;
+  long clients_joined = 0, clients_refused = 0, http_requests = 0, http_refused = 0;
+};
+
+class Hub {
+ public:
+  Hub(SharedState& state, const ServeLimits& limits) : state_(state), limits_(limits) {}
+
+  // Registers a client; its id, or 0 when max_clients are connected.
+  int join(const std::shared_ptr<WsClient>& client);
+  void leave(int id);
+  void closeAll();
+
+  void frame(EncodedFrame frame);
+  void acks(const std::map<int, uint32_t>& acks);
+  void text(int id, const std::string& json);
+  void textAll(const std::string& json);
+
+  std::string statusJson();
+  std::shared_ptr<const image::Image> lastImage() const { return last_ ? last_->image : nullptr; }
+  int clients() const { return static_cast<int>(clients_.size()); }
+
+  SharedState& state() { return state_; }
+  const ServeLimits& limits() const { return limits_; }
+  HubCounters& counters() { return counters_; }
+  int& httpConnections() { return http_connections_; }
+
+ private:
+  SharedState& state_;
+  ServeLimits limits_;
+  std::map<int, std::shared_ptr<WsClient>> clients_;
+  std::shared_ptr<const EncodedFrame> last_;
+  int next_id_ = 1;
+  int http_connections_ = 0;
+  HubCounters counters_;
+};
+
+}  // namespace ambient::web

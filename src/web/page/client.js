@@ -1,0 +1,151 @@
+// ambient serve's page: shows the session's frames on a canvas at the viewport's size times
+// the device pixel ratio, and sends the mouse, wheel, keys and text back as one-line messages
+// (src/web/messages.h). No build step, no library.
+'use strict';
+(() => {
+  const canvas = document.getElementById('view');
+  const ctx = canvas.getContext('2d');
+  const stateEl = document.getElementById('state');
+  const filesEl = document.getElementById('files');
+  const token = new URLSearchParams(location.search).get('token');
+  const withToken = (path) => token ? path + (path.includes('?') ? '&' : '?') + 'token=' + encodeURIComponent(token) : path;
+
+  // what tests and the benchmark read (window.ambient)
+  const stats = { frames: 0, lastFrame: 0, width: 0, height: 0, ack: 0, connected: false, client: 0, files: [] };
+  window.ambient = stats;
+
+  let ws = null;
+  const send = (m) => { if (ws && ws.readyState === 1) ws.send(m); };
+
+  // --- the canvas follows the viewport (times devicePixelRatio)
+  let sentSize = '';
+  function resize() {
+    const dpr = window.devicePixelRatio || 1;
+    const w = Math.max(16, Math.min(4096, Math.round(canvas.clientWidth * dpr)));
+    const h = Math.max(16, Math.min(4096, Math.round(canvas.clientHeight * dpr)));
+    const size = w + ' ' + h + ' ' + dpr.toFixed(3);
+    if (size === sentSize) return;
+    sentSize = size;
+    send('r ' + size);
+  }
+  window.addEventListener('resize', resize);
+
+  // --- frames: 12-byte header (frame number, ping answered, width, height), then the JPEG
+  let decoding = false, pending = null;
+  function show(buffer) {
+    if (decoding) { pending = buffer; return; }  // newest wins here too
+    decoding = true;
+    const head = new DataView(buffer, 0, 12);
+    const number = head.getUint32(0, true), ack = head.getUint32(4, true);
+    const w = head.getUint16(8, true), h = head.getUint16(10, true);
+    createImageBitmap(new Blob([new Uint8Array(buffer, 12)], { type: 'image/jpeg' })).then((bitmap) => {
+      if (canvas.width !== w || canvas.height !== h) { canvas.width = w; canvas.height = h; }
+      ctx.drawImage(bitmap, 0, 0);
+      bitmap.close();
+      stats.frames++; stats.lastFrame = number; stats.width = w; stats.height = h;
+      if (ack > stats.ack) stats.ack = ack;
+    }).catch(() => {}).finally(() => {
+      decoding = false;
+      if (pending) { const b = pending; pending = null; show(b); }
+    });
+  }
+
+  function notice(json) {
+    let m;
+    try { m = JSON.parse(json); } catch (e) { return; }
+    if (m.type === 'hello') stats.client = m.client;
+    else if (m.type === 'ack' && m.id > stats.ack) stats.ack = m.id;
+    else if (m.type === 'edit' && !m.ok) stateEl.textContent = m.key + ': ' + m.error;
+    else if (m.type === 'files') showFiles(m.files);
+  }
+
+  // --- downloads: the output directory's files; a new or rewritten one is offered first
+  let known = null;
+  function showFiles(files) {
+    const fresh = known ? files.filter((f) => !known.some((k) => k.name === f.name && k.mtime === f.mtime)) : [];
+    known = files;
+    stats.files = files.map((f) => f.name);
+    filesEl.replaceChildren();
+    filesEl.hidden = files.length === 0;
+    const list = fresh.length ? fresh : files.slice(-3);
+    if (fresh.length) filesEl.append('new: ');
+    else if (files.length) filesEl.append('downloads: ');
+    list.forEach((f, i) => {
+      const a = document.createElement('a');
+      a.href = withToken('files/' + encodeURIComponent(f.name));
+      a.download = f.name;
+      a.textContent = f.name;
+      if (i) filesEl.append(' · ');
+      filesEl.append(a);
+    });
+  }
+
+  // --- input: positions in the frame's pixels
+  function at(e) {
+    const r = canvas.getBoundingClientRect();
+    const sx = (canvas.width || 1) / (r.width || 1), sy = (canvas.height || 1) / (r.height || 1);
+    return ((e.clientX - r.left) * sx).toFixed(1) + ' ' + ((e.clientY - r.top) * sy).toFixed(1);
+  }
+  let mods = '0 0 0 0';
+  function modifiers(e) {
+    const m = [e.ctrlKey, e.shiftKey, e.altKey, e.metaKey].map((b) => (b ? 1 : 0)).join(' ');
+    if (m !== mods) { mods = m; send('o ' + m); }
+  }
+  const buttonOf = (b) => (b === 2 ? 1 : b === 1 ? 2 : 0);
+  canvas.addEventListener('mousemove', (e) => send('m ' + at(e)));
+  canvas.addEventListener('mousedown', (e) => {
+    canvas.focus(); modifiers(e); send('m ' + at(e)); send('b ' + buttonOf(e.button) + ' 1'); e.preventDefault();
+  });
+  window.addEventListener('mouseup', (e) => { modifiers(e); send('b ' + buttonOf(e.button) + ' 0'); });
+  canvas.addEventListener('contextmenu', (e) => e.preventDefault());
+  canvas.addEventListener('wheel', (e) => {
+    // one notch per 100 px of pixel scrolling (a mouse wheel's click), lines as notches
+    const k = e.deltaMode === 1 ? 1 / 3 : e.deltaMode === 2 ? 3 : 1 / 100;
+    const clamp = (v) => Math.max(-100, Math.min(100, v)).toFixed(3);
+    send('m ' + at(e));
+    send('w ' + clamp(-e.deltaX * k) + ' ' + clamp(-e.deltaY * k));
+    e.preventDefault();
+  }, { passive: false });
+
+  const keys = {
+    ' ': 'Space', Enter: 'Enter', Escape: 'Escape', Tab: 'Tab', Backspace: 'Backspace', Delete: 'Delete',
+    Insert: 'Insert', Home: 'Home', End: 'End', PageUp: 'PageUp', PageDown: 'PageDown', ArrowLeft: 'Left',
+    ArrowRight: 'Right', ArrowUp: 'Up', ArrowDown: 'Down', F1: 'F1',
+  };
+  const keyName = (e) => keys[e.key] || (/^[acfhlrvxyz]$/i.test(e.key) ? e.key.toUpperCase() : null);
+  canvas.addEventListener('keydown', (e) => {
+    modifiers(e);
+    const k = keyName(e);
+    if (k) send('k ' + k + ' 1');
+    // printable characters as text, unless a shortcut (Ctrl/Cmd) is held
+    if (e.key.length === 1 && !e.ctrlKey && !e.metaKey) send('t ' + e.key.codePointAt(0));
+    if (k || e.key.length === 1) e.preventDefault();
+  });
+  canvas.addEventListener('keyup', (e) => {
+    modifiers(e);
+    const k = keyName(e);
+    if (k) { send('k ' + k + ' 0'); e.preventDefault(); }
+  });
+
+  // --- the connection, again after a break
+  function connect() {
+    const url = (location.protocol === 'https:' ? 'wss://' : 'ws://') + location.host +
+                location.pathname.replace(/[^/]*$/, '') + withToken('ws');
+    ws = new WebSocket(url);
+    ws.binaryType = 'arraybuffer';
+    ws.onopen = () => { stats.connected = true; stateEl.textContent = 'connected'; sentSize = ''; resize(); };
+    ws.onmessage = (e) => (typeof e.data === 'string' ? notice(e.data) : show(e.data));
+    ws.onclose = (e) => {
+      stats.connected = false;
+      stateEl.textContent = 'disconnected' + (e.reason ? ' (' + e.reason + ')' : '') + '; reconnecting…';
+      setTimeout(connect, 1000);
+    };
+  }
+  // a ping the next frame (or an ack) answers: how long input takes to show (benchmarks)
+  let pingId = 0;
+  window.ambient.ping = () => { send('p ' + (++pingId)); return pingId; };
+  window.ambient.send = send;
+  connect();
+  canvas.focus();
+  setInterval(() => { stateEl.hidden = stats.connected; }, 2000);
+})();

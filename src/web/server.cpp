@@ -1,0 +1,145 @@
+// The listener and the three threads.
+#include "web/server.h"
+
+#include <boost/asio.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "scene/load_scene.h"
+#include "sim/stop.h"
+#include "web/log.h"
+#include "web/session_loop.h"
+
+namespace ambient::web {
+namespace {
+
+namespace asio = boost::asio;
+using tcp = asio::ip::tcp;
+using Clock = std::chrono::steady_clock;
+
+// accepts connections while it lives; past max_connections a new one is closed at once
+class Listener : public std::enable_shared_from_this<Listener> {
+ public:
+  Listener(asio::io_context& io, tcp::endpoint at, Hub& hub, const ServeConfig& config)
+      : acceptor_(io), hub_(hub), config_(config) {
+    acceptor_.open(at.protocol());
+    acceptor_.set_option(asio::socket_base::reuse_address(true));
+    acceptor_.bind(at);
+    acceptor_.listen(asio::socket_base::max_listen_connections);
+  }
+  int port() const { return acceptor_.local_endpoint().port(); }
+  void accept() {
+    acceptor_.async_accept([self = shared_from_this()](boost::system::error_code ec, tcp::socket socket) {
+      if (ec) {
+        if (ec != asio::error::operation_aborted) self->accept();
+        return;
+      }
+      if (self->hub_.httpConnections() >= self->hub_.limits().max_connections) socket.close(ec);
+      else std::make_shared<HttpSession>(std::move(socket), self->hub_, self->config_)->start();
+      self->accept();
+    });
+  }
+  void close() {
+    boost::system::error_code ec;
+    acceptor_.close(ec);
+  }
+
+ private:
+  tcp::acceptor acceptor_;
+  Hub& hub_;
+  const ServeConfig& config_;
+};
+
+asio::ip::address addressOf(const std::string& bind) {
+  boost::system::error_code ec;
+  const auto a = asio::ip::make_address(bind == "localhost" ? "127.0.0.1" : bind, ec);
+  if (ec) throw std::runtime_error("--bind " + bind + ": not an IP address");
+  return a;
+}
+
+}  // namespace
+
+std::string serverUrl(const Access& access, int port) {
+  const std::string host = access.bind.find(':') != std::string::npos ? "[" + access.bind + "]" : access.bind;
+  return "http://" + host + ":" + std::to_string(port) + "/" + (access.token.empty() ? "" : "?token=" + access.token);
+}
+
+int runServer(const ServerOptions& o) {
+  scene::loadScene(o.session.scene, o.session.sets);  // a bad scene fails before listening
+  SharedState state;
+  asio::io_context io(1);
+  Hub hub(state, o.config.limits);
+  std::shared_ptr<Listener> listener;
+  try {
+    listener = std::make_shared<Listener>(io, tcp::endpoint(addressOf(o.config.access.bind), static_cast<unsigned short>(o.port)),
+                                          hub, o.config);
+  } catch (const boost::system::system_error& e) {
+    throw std::runtime_error("cannot listen on " + o.config.access.bind + ":" + std::to_string(o.port) + ": " + e.code().message());
+  }
+  listener->accept();
+  const Post post = [&io, &hub](std::function<void(Hub&)> task) {
+    asio::post(io, [&hub, task = std::move(task)] { task(hub); });
+  };
+
+  // the session and the encoder; an error in either stops the server and is rethrown here
+  std::mutex error_mutex;
+  std::exception_ptr error;
+  const auto guarded = [&](auto body) {
+    return [&, body] {
+      try {
+        body();
+      } catch (...) {
+        std::lock_guard lock(error_mutex);
+        if (!error) error = std::current_exception();
+        state.stop = true;
+      }
+    };
+  };
+  const LoopOptions loop{o.config.out_dir, o.jpeg_quality, 60};
+  std::atomic<bool> session_ready{false};
+  std::thread session_thread(guarded([&] {
+    viewer::Session session(o.session);
+    session_ready = true;
+    runSessionLoop(session, state, loop, post);
+  }));
+  std::thread encoder_thread(guarded([&] { runEncoderLoop(state, loop, post); }));
+  std::thread network_thread([&] {
+    // the network thread ends when stopped; a handler that throws is logged, never fatal
+    while (!io.stopped()) {
+      try {
+        io.run();
+      } catch (const std::exception& e) {
+        logLine(std::string("network error: ") + e.what());
+      }
+    }
+  });
+
+  // the main thread waits for the session, then announces the URL, then for a stop
+  while (!session_ready && !state.stop && !sim::stopRequested()) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  if (session_ready && o.on_listening) o.on_listening(serverUrl(o.config.access, listener->port()));
+  const auto t0 = Clock::now();
+  while (!state.stop && !sim::stopRequested()) {
+    if (o.exit_after > 0 && std::chrono::duration<double>(Clock::now() - t0).count() > o.exit_after) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+
+  // shutdown: the session and the encoder first, then the clients, then the network
+  state.stop = true;
+  session_thread.join();
+  encoder_thread.join();
+  asio::post(io, [&] {
+    listener->close();
+    hub.closeAll();
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));  // the close frames go out
+  io.stop();
+  network_thread.join();
+  if (error) std::rethrow_exception(error);
+  return 0;
+}
+
+}  // namespace ambient::web

@@ -1,0 +1,31 @@
+#pragma once
+// `ambient serve`: the interactive session of `ambient view` in a browser. Three threads: the
+// network (Boost.Beast on one io_context: listener, HTTP, WebSockets, the hub), the session
+// (viewer::Session rendering off-screen through OSMesa) and the JPEG encoder. runServer
+// returns when a stop is requested (SIGINT/SIGTERM through sim/stop.h, or exit_after).
+#include <functional>
+#include <string>
+
+#include "viewer/session.h"
+#include "web/http_session.h"
+
+namespace ambient::web {
+
+struct ServerOptions {
+  viewer::SessionOptions session;  // its export_dir is the output directory
+  ServeConfig config;
+  int port = 8080;                 // 0: any free port
+  int jpeg_quality = 85;
+  double exit_after = 0;           // s, then stop (0: until a signal)
+  // called once listening, with the URL to open (the token in it)
+  std::function<void(const std::string& url)> on_listening;
+};
+
+// The URL of a server: http://ADDR:PORT/ with ?token=... when it needs one.
+std::string serverUrl(const Access& access, int port);
+
+// Serves until a stop is requested; returns 0. Throws scene::SceneError (a bad scene, before
+// it listens), std::runtime_error (the address cannot be bound) and render::RenderError.
+int runServer(const ServerOptions& options);
+
+}  // namespace ambient::web

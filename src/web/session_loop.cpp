@@ -1,0 +1,137 @@
+// The session thread and the encoder thread.
+#include "web/session_loop.h"
+
+#include <chrono>
+#include <cstring>
+#include <thread>
+
+#include "web/downloads.h"
+#include "web/jpeg.h"
+#include "web/json.h"
+#include "web/log.h"
+
+namespace ambient::web {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string filesJson(const std::vector<ExportFile>& files) {
+  std::string j = "{\"type\":\"files\",\"files\":[";
+  for (size_t i = 0; i < files.size(); ++i)
+    j += std::string(i ? "," : "") + "{\"name\":" + jsonString(files[i].name) + ",\"bytes\":" + std::to_string(files[i].bytes) +
+         ",\"mtime\":" + std::to_string(files[i].mtime_ns) + "}";
+  return j + "]}";
+}
+
+bool samePicture(const image::Image& a, const image::Image& b) {
+  return a.width == b.width && a.height == b.height && std::memcmp(a.rgba.data(), b.rgba.data(), a.rgba.size()) == 0;
+}
+
+// what the session thread keeps between iterations
+struct LoopState {
+  std::map<int, uint32_t> acks;  // per client, the newest ping applied (every frame carries them,
+                                 // so a frame the encoder dropped loses no answer)
+  std::map<int, uint32_t> unanswered;  // pings since the last frame
+  std::shared_ptr<const image::Image> last;
+  std::vector<ExportFile> files;
+  uint32_t frame_number = 0;
+  long frames = 0, events = 0;
+};
+
+// one client message, applied to the session
+void apply(viewer::Session& session, const Inbound& in, LoopState& ls, const Post& post) {
+  if (const auto* e = std::get_if<viewer::InputEvent>(&in.message)) {
+    session.handle(*e);
+    ++ls.events;
+  } else if (const auto* edit = std::get_if<EditMessage>(&in.message)) {
+    const auto refused = session.edit(edit->key, edit->value);
+    logLine("client " + std::to_string(in.client) + ": edit " + edit->key + " = " + edit->value +
+            (refused ? " refused: " + *refused : ""));
+    const std::string json = "{\"type\":\"edit\",\"key\":" + jsonString(edit->key) + ",\"ok\":" +
+                             (refused ? "false,\"error\":" + jsonString(*refused) : std::string("true")) + "}";
+    post([client = in.client, json](Hub& hub) { hub.text(client, json); });
+    ++ls.events;
+  } else if (const auto* p = std::get_if<PingMessage>(&in.message)) {
+    ls.acks[in.client] = p->id;
+    ls.unanswered[in.client] = p->id;
+    if (ls.acks.size() > 64) ls.acks.erase(ls.acks.begin());  // the oldest clients
+  }
+}
+
+void publishStatus(viewer::Session& session, SharedState& state, const LoopState& ls) {
+  SessionStatus s;
+  s.t = session.playback().time();
+  s.playing = session.playback().playing();
+  s.generation = session.generation();
+  s.width = session.width();
+  s.height = session.height();
+  s.frames_rendered = ls.frames;
+  s.events_applied = ls.events;
+  s.message = session.video().progress().result.empty() ? session.message() : session.video().progress().result;
+  for (const std::string& o : session.edits().overrides()) {
+    const size_t eq = o.find('=');
+    s.edits[o.substr(0, eq)] = eq == std::string::npos ? "" : o.substr(eq + 1);
+  }
+  s.widgets = session.widgets();
+  std::lock_guard lock(state.status_mutex);
+  state.status = std::move(s);
+}
+
+}  // namespace
+
+void runSessionLoop(viewer::Session& session, SharedState& state, const LoopOptions& options, const Post& post) {
+  LoopState ls;
+  auto last_tick = Clock::now(), last_list = Clock::time_point{};
+  const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / options.max_fps));
+  while (!state.stop) {
+    const auto now = Clock::now();
+    for (const Inbound& in : state.inbox.drain()) apply(session, in, ls, post);
+    session.tick(std::chrono::duration<double>(now - last_tick).count());
+    last_tick = now;
+
+    // the output directory, for the downloads the page offers
+    if (now - last_list > std::chrono::milliseconds(500)) {
+      last_list = now;
+      std::vector<ExportFile> files = listExports(options.out_dir);
+      if (files != ls.files) {
+        ls.files = std::move(files);
+        post([json = filesJson(ls.files)](Hub& hub) { hub.textAll(json); });
+      }
+    }
+
+    // a frame when someone watches and the picture may have changed; sent only if it did
+    const bool join = state.render_now.exchange(false);
+    if (state.clients > 0 && (join || session.needsRender())) {
+      const image::Image& img = session.render();
+      ++ls.frames;
+      if (join || !ls.last || !samePicture(img, *ls.last)) {
+        ls.last = std::make_shared<const image::Image>(img);
+        state.to_encoder.put(RawFrame{ls.last, ls.acks, ++ls.frame_number});
+        ls.unanswered.clear();
+      }
+    }
+    // pings the picture did not change for are answered without a frame
+    if (!ls.unanswered.empty()) {
+      post([acks = ls.unanswered](Hub& hub) { hub.acks(acks); });
+      ls.unanswered.clear();
+    }
+    publishStatus(session, state, ls);
+    std::this_thread::sleep_until(now + period);
+  }
+}
+
+void runEncoderLoop(SharedState& state, const LoopOptions& options, const Post& post) {
+  JpegEncoder encoder(options.jpeg_quality);
+  while (!state.stop) {
+    std::optional<RawFrame> raw = state.to_encoder.wait(std::chrono::milliseconds(100));
+    if (!raw) continue;
+    EncodedFrame f;
+    f.jpeg = std::make_shared<const std::string>(encoder.encode(*raw->image));
+    f.image = raw->image;
+    f.acks = std::move(raw->acks);
+    f.number = raw->number;
+    post([f = std::move(f)](Hub& hub) mutable { hub.frame(std::move(f)); });
+  }
+}
+
+}  // namespace ambient::web

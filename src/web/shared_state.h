@@ -1,0 +1,82 @@
+#pragma once
+// What the session thread and the network thread share: the inbox of the clients' messages,
+// the frames between the renderer and the encoder (newest wins), the session's status for
+// /status, and the number of clients. Everything else crosses by posting to the network's
+// io_context.
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "image/image.h"
+#include "web/latest_slot.h"
+#include "web/messages.h"
+
+namespace ambient::web {
+
+// a client's message for the session (never a Refused one)
+struct Inbound {
+  int client = 0;
+  Message message;
+};
+
+// Bounded: a full inbox drops the newest message (the limit is far above what the rate limits
+// let in; it guards against a stalled session thread).
+class Inbox {
+ public:
+  static constexpr size_t kCapacity = 4096;
+  bool push(Inbound in) {
+    std::lock_guard lock(mutex_);
+    if (items_.size() >= kCapacity) return false;
+    items_.push_back(std::move(in));
+    return true;
+  }
+  std::vector<Inbound> drain() {
+    std::lock_guard lock(mutex_);
+    std::vector<Inbound> out;
+    out.swap(items_);
+    return out;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::vector<Inbound> items_;
+};
+
+// a rendered frame on its way to the encoder: the picture and, per client, the newest ping
+// that the picture answers
+struct RawFrame {
+  std::shared_ptr<const image::Image> image;
+  std::map<int, uint32_t> acks;
+  uint32_t number = 0;
+};
+
+// the session as /status shows it (written by the session thread)
+struct SessionStatus {
+  double t = 0;                // s, the playhead
+  bool playing = false;
+  long generation = 0;         // runs started (an edit of the simulation starts one)
+  int width = 0, height = 0;   // px of the frames
+  float ui_scale = 1;
+  long frames_rendered = 0;
+  long events_applied = 0;
+  std::string message;         // the last export's result
+  std::map<std::string, std::string> edits;                 // key -> TOML value
+  std::map<std::string, std::array<float, 4>> widgets;     // key -> x, y, w, h px
+};
+
+struct SharedState {
+  Inbox inbox;
+  LatestSlot<RawFrame> to_encoder;
+  std::atomic<int> clients{0};
+  std::atomic<bool> render_now{false};  // a client joined: send it a fresh frame
+  std::atomic<bool> stop{false};
+  std::mutex status_mutex;
+  SessionStatus status;
+};
+
+}  // namespace ambient::web

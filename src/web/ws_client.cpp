@@ -1,0 +1,147 @@
+// One page's WebSocket: limits on what comes in, one write at a time going out.
+#include "web/ws_client.h"
+
+#include <chrono>
+
+#include "web/log.h"
+
+namespace ambient::web {
+
+namespace beast = boost::beast;
+namespace websocket = beast::websocket;
+namespace asio = boost::asio;
+
+namespace {
+constexpr size_t kMaxTexts = 32;  // notices waiting for one client; the oldest go first
+}
+
+WsClient::WsClient(asio::ip::tcp::socket socket, Hub& hub)
+    : ws_(std::move(socket)), hub_(hub), input_(hub.limits().events_per_second, hub.limits().event_burst),
+      log_budget_(2, 10) {}
+
+void WsClient::start(beast::http::request<beast::http::string_body> request) {
+  // timeouts: the handshake, and pings when idle so a vanished client is noticed
+  websocket::stream_base::timeout t{};
+  t.handshake_timeout = std::chrono::seconds(10);
+  t.idle_timeout = std::chrono::milliseconds(static_cast<long>(hub_.limits().idle_timeout_s * 1000));
+  t.keep_alive_pings = true;
+  beast::get_lowest_layer(ws_).expires_never();
+  ws_.set_option(t);
+  ws_.read_message_max(hub_.limits().max_frame_bytes);
+  ws_.async_accept(request, [self = shared_from_this()](beast::error_code ec) {
+    if (ec) return self->end("handshake failed: " + ec.message());
+    if (self->hub_.join(self) == 0) {
+      logLine("refused a client: " + std::to_string(self->hub_.limits().max_clients) + " are connected");
+      self->ended_ = true;
+      self->ws_.async_close(websocket::close_reason(websocket::close_code::try_again_later, "too many clients"),
+                            [self](beast::error_code) {});
+      return;
+    }
+    self->sendText("{\"type\":\"hello\",\"client\":" + std::to_string(self->id_) + "}");
+    self->read();
+  });
+}
+
+void WsClient::read() {
+  ws_.async_read(buffer_, [self = shared_from_this()](beast::error_code ec, size_t n) { self->onRead(ec, n); });
+}
+
+void WsClient::onRead(beast::error_code ec, size_t) {
+  if (ec == websocket::error::message_too_big)
+    return end("sent a message over " + std::to_string(hub_.limits().max_frame_bytes) + " bytes; closed");
+  if (ec) return end(ec == websocket::error::closed ? "closed" : ec.message());
+  const bool text = ws_.got_text();
+  const std::string message = beast::buffers_to_string(buffer_.data());
+  buffer_.consume(buffer_.size());
+  if (!text) refuse("binary message", "");
+  else handle(message);
+  read();
+}
+
+void WsClient::handle(std::string_view text) {
+  HubCounters& k = hub_.counters();
+  ++k.messages;
+  if (!input_.allow()) {
+    ++k.rate_dropped;
+    if (log_budget_.allow()) logLine("client " + std::to_string(id_) + ": over the input rate; events dropped");
+    return;
+  }
+  Message m = parseMessage(text);
+  if (const auto* r = std::get_if<Refused>(&m)) return refuse(r->reason, text);
+  if (!hub_.state().inbox.push(Inbound{id_, std::move(m)})) ++k.inbox_dropped;
+}
+
+void WsClient::refuse(const std::string& why, std::string_view text) {
+  ++hub_.counters().refused;
+  if (!log_budget_.allow()) return;  // a flood of bad messages is not a flood of log lines
+  std::string shown(text.substr(0, 40));
+  for (char& c : shown)
+    if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) c = '?';
+  logLine("client " + std::to_string(id_) + ": dropped a message (" + why + ")" +
+          (shown.empty() ? "" : ": \"" + shown + (text.size() > 40 ? "...\"" : "\"")));
+}
+
+void WsClient::sendFrame(std::shared_ptr<const EncodedFrame> frame) {
+  if (ended_) return;
+  if (frame_.put(std::move(frame))) ++hub_.counters().frames_skipped;
+  pump();
+}
+
+void WsClient::sendText(std::string json) {
+  if (ended_) return;
+  if (texts_.size() >= kMaxTexts) texts_.pop_front();
+  texts_.push_back(std::move(json));
+  pump();
+}
+
+void WsClient::pump() {
+  // one write at a time (Beast's rule); notices before frames (they are small)
+  if (writing_ || ended_) return;
+  if (!texts_.empty()) {
+    writing_text_ = std::move(texts_.front());
+    texts_.pop_front();
+    writing_ = true;
+    ws_.text(true);
+    ws_.async_write(asio::buffer(writing_text_), [self = shared_from_this()](beast::error_code ec, size_t) { self->onWrite(ec); });
+    return;
+  }
+  auto next = frame_.take();
+  if (!next) return;
+  writing_frame_ = std::move(*next);
+  const EncodedFrame& f = *writing_frame_;
+  const auto ack = f.acks.find(id_);
+  const uint32_t ping = ack == f.acks.end() ? 0 : ack->second;
+  const uint32_t words[2] = {f.number, ping};
+  for (int i = 0; i < 8; ++i) header_[i] = static_cast<uint8_t>(words[i / 4] >> (8 * (i % 4)));
+  const int w = f.image ? f.image->width : 0, h = f.image ? f.image->height : 0;
+  header_[8] = uint8_t(w), header_[9] = uint8_t(w >> 8), header_[10] = uint8_t(h), header_[11] = uint8_t(h >> 8);
+  writing_ = true;
+  ws_.binary(true);
+  const std::array<asio::const_buffer, 2> buffers{asio::buffer(header_), asio::buffer(*f.jpeg)};
+  ws_.async_write(buffers, [self = shared_from_this()](beast::error_code ec, size_t) {
+    if (!ec) ++self->hub_.counters().frames_sent;
+    self->onWrite(ec);
+  });
+}
+
+void WsClient::onWrite(beast::error_code ec) {
+  writing_ = false;
+  writing_frame_.reset();
+  if (ec) return end("write failed: " + ec.message());
+  pump();
+}
+
+void WsClient::close() {
+  if (ended_) return;
+  ended_ = true;
+  ws_.async_close(websocket::close_code::going_away, [self = shared_from_this()](beast::error_code) {});
+}
+
+void WsClient::end(const std::string& why) {
+  if (id_ != 0 && !ended_) logLine("client " + std::to_string(id_) + ": " + why);
+  ended_ = true;
+  if (id_ != 0) hub_.leave(id_);
+  id_ = 0;
+}
+
+}  // namespace ambient::web
