@@ -11,6 +11,7 @@ ambient_packages=(
   poppler-utils libxml2-utils librsvg2-bin
   libglfw3-dev xvfb xauth xdotool imagemagick
   clang libclang-rt-14-dev
+  libboost-dev libturbojpeg0-dev chromium nodejs
 )
 
 ambient_install_deps() {
@@ -24,6 +25,21 @@ ambient_install_deps() {
   [ "$(id -u)" -ne 0 ] && sudo="sudo"
   $sudo apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+# the browser tests' node modules (playwright-core only, no browser download: they drive
+# Debian's chromium), from tests/browser/package-lock.json; again only when the lock changed.
+# npm comes with nodejs on most machines; Debian's npm package only when it is missing.
+ambient_install_browser_deps() {
+  local dir="$1/tests/browser"
+  if ! command -v npm >/dev/null 2>&1; then
+    local sudo=""
+    [ "$(id -u)" -ne 0 ] && sudo="sudo"
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends npm
+  fi
+  [ -f "$dir/node_modules/.package-lock.json" ] && [ "$dir/node_modules/.package-lock.json" -nt "$dir/package-lock.json" ] && return 0
+  echo "ambient: npm ci in tests/browser" >&2
+  (cd "$dir" && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund --loglevel=error)
 }
 
 # configure and build into DIR (default build/, Release) with any extra cmake options, using

@@ -27,3 +27,6 @@ ambient_test_folder(video video ambient_bench ambient_output ambient_image PkgCo
 include(golden/golden.cmake)
 include(cli/cli.cmake)
 ambient_test_folder(viewer viewer ambient_viewer)
+# `ambient serve`: its pieces without a network, then the server in chromium and under abuse
+ambient_test_folder(web serve ambient_web)
+include(browser/browser.cmake)

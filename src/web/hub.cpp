@@ -66,12 +66,14 @@ std::string Hub::statusJson() {
   j += "\"clients\":" + std::to_string(clients()) + ",\"clients_joined\":" + std::to_string(k.clients_joined) +
        ",\"clients_refused\":" + std::to_string(k.clients_refused);
   j += ",\"frames_sent\":" + std::to_string(k.frames_sent) + ",\"frames_skipped\":" + std::to_string(k.frames_skipped) +
-       ",\"frames_rendered\":" + std::to_string(s.frames_rendered);
+       ",\"frames_rendered\":" + std::to_string(s.frames_rendered) +
+       ",\"last_frame\":" + std::to_string(last_ ? last_->number : 0);
   j += ",\"messages\":" + std::to_string(k.messages) + ",\"refused\":" + std::to_string(k.refused) +
        ",\"rate_dropped\":" + std::to_string(k.rate_dropped) + ",\"inbox_dropped\":" + std::to_string(k.inbox_dropped) +
        ",\"events_applied\":" + std::to_string(s.events_applied);
   j += ",\"http_requests\":" + std::to_string(k.http_requests) + ",\"http_refused\":" + std::to_string(k.http_refused);
   j += ",\"t\":" + jsonNumber(s.t) + ",\"playing\":" + (s.playing ? "true" : "false") +
+       ",\"complete\":" + (s.complete ? "true" : "false") +
        ",\"generation\":" + std::to_string(s.generation) + ",\"width\":" + std::to_string(s.width) +
        ",\"height\":" + std::to_string(s.height) + ",\"ui_scale\":" + jsonNumber(s.ui_scale) +
        ",\"message\":" + jsonString(s.message);

@@ -63,6 +63,7 @@ void publishStatus(viewer::Session& session, SharedState& state, const LoopState
   s.t = session.playback().time();
   s.playing = session.playback().playing();
   s.generation = session.generation();
+  s.complete = session.status().complete;
   s.width = session.width();
   s.height = session.height();
   s.frames_rendered = ls.frames;

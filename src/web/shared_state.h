@@ -59,6 +59,7 @@ struct RawFrame {
 struct SessionStatus {
   double t = 0;                // s, the playhead
   bool playing = false;
+  bool complete = false;       // the current run reached t_end
   long generation = 0;         // runs started (an edit of the simulation starts one)
   int width = 0, height = 0;   // px of the frames
   float ui_scale = 1;

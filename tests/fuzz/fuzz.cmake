@@ -13,3 +13,6 @@ endfunction()
 
 ambient_fuzz(scene scene_fuzz.cpp ambient_scene)
 ambient_fuzz(png png_fuzz.cpp ambient_image)
+# the parser alone (no session, no network): its one source file
+ambient_fuzz(serve_messages serve_messages_fuzz.cpp)
+target_sources(fuzz_serve_messages PRIVATE ${PROJECT_SOURCE_DIR}/src/web/messages.cpp)
