@@ -10,11 +10,13 @@ export function fail(message) {
 export const ok = (message) => console.log('ok: ' + message);
 export const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
-// starts `ambient serve SCENE --port 0 ARGS...` in `dir`; resolves to { proc, url, base, token }
+// starts `ambient serve SCENE --port 0 ARGS...` in `dir` (its log beside it, DIR.log);
+// resolves to { proc, url, base, token, log }
 export function startServer(ambient, scene, dir, args = []) {
   fs.mkdirSync(dir, { recursive: true });
   const proc = spawn(ambient, ['serve', scene, '--port', '0', ...args], { cwd: dir, stdio: ['ignore', 'pipe', 'pipe'] });
-  const log = fs.createWriteStream(dir + '/serve.log');
+  const logPath = dir + '.log';
+  const log = fs.createWriteStream(logPath);
   proc.stderr.pipe(log);
   return new Promise((resolve, reject) => {
     let out = '';
@@ -25,7 +27,7 @@ export function startServer(ambient, scene, dir, args = []) {
       if (m) {
         clearTimeout(timer);
         const url = new URL(m[1]);
-        resolve({ proc, url: m[1], base: url.origin, token: url.searchParams.get('token'), log: dir + '/serve.log' });
+        resolve({ proc, url: m[1], base: url.origin, token: url.searchParams.get('token'), log: logPath });
       }
     });
     proc.on('exit', (code) => { clearTimeout(timer); reject(new Error('ambient serve exited ' + code + ': ' + out)); });
@@ -48,14 +50,14 @@ export async function waitStatus(server, pred, ms = 20000) {
   return s;
 }
 
-// SIGTERM by pid; resolves to { code, signal, ms } once it exited (SIGKILL after 10 s)
-export function stopServer(server) {
+// SIGTERM (or `signal`) by pid; resolves to { code, signal, ms } once it exited (SIGKILL after 10 s)
+export function stopServer(server, signal = 'SIGTERM') {
   return new Promise((resolve) => {
     if (server.proc.exitCode !== null) return resolve({ code: server.proc.exitCode, ms: 0 });
     const t0 = Date.now();
     const kill = setTimeout(() => server.proc.kill('SIGKILL'), 10000);
     server.proc.once('exit', (code, signal) => { clearTimeout(kill); resolve({ code, signal, ms: Date.now() - t0 }); });
-    server.proc.kill('SIGTERM');
+    server.proc.kill(signal);
   });
 }
 
