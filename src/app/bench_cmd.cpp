@@ -8,6 +8,7 @@
 #include "app/commands.h"
 #include "app/errors.h"
 #include "viewer/session_bench.h"
+#include "web/serve_bench.h"
 
 namespace ambient::app {
 
@@ -43,11 +44,24 @@ void benchView() {
   }
 }
 
+// `ambient serve` at 1280x720 to a WebSocket client in this process, on the default scene
+void benchServe() {
+  const std::string scene = defaultScenePath();
+  const web::ServeBenchResult r = web::benchmarkServe(scene, 1280, 720, 10, 40);
+  std::printf("serve: beanie_passive.toml 1280x720, JPEG q85, local client: %5.1f frames/s delivered (%.0f kB a frame); "
+              "input to its frame: median %.0f ms, p95 %.0f ms (%d inputs)\n",
+              r.fps, r.kbytes_per_frame, r.latency_ms_median, r.latency_ms_p95, r.latency_samples);
+}
+
 }  // namespace
 
 int runBench(const BenchArgs& a) {
   if (a.what == BenchWhat::View) {
     benchView();
+    return kOk;
+  }
+  if (a.what == BenchWhat::Serve) {
+    benchServe();
     return kOk;
   }
   const auto wants = [&](BenchWhat w) { return a.what == BenchWhat::All || a.what == w; };

@@ -14,7 +14,7 @@ int noDisplay(const std::string& why) {
   std::fprintf(stderr,
                "ambient: view needs a display (%s).\n"
                "  Without one, render the scene instead: ambient render SCENE -o out.mp4 (or out.png --at T);\n"
-               "  a browser front-end for headless machines (ambient serve) is coming.\n",
+               "  or open the same session in a browser: ambient serve SCENE (docs/serve.md).\n",
                why.c_str());
   return kBadInput;
 }

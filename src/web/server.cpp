@@ -122,7 +122,7 @@ int runServer(const ServerOptions& o) {
   while (!session_ready && !state.stop && !sim::stopRequested()) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   if (session_ready && o.on_listening) o.on_listening(serverUrl(o.config.access, listener->port()));
   const auto t0 = Clock::now();
-  while (!state.stop && !sim::stopRequested()) {
+  while (!state.stop && !sim::stopRequested() && !(o.stop && *o.stop)) {
     if (o.exit_after > 0 && std::chrono::duration<double>(Clock::now() - t0).count() > o.exit_after) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }

@@ -3,6 +3,7 @@
 // network (Boost.Beast on one io_context: listener, HTTP, WebSockets, the hub), the session
 // (viewer::Session rendering off-screen through OSMesa) and the JPEG encoder. runServer
 // returns when a stop is requested (SIGINT/SIGTERM through sim/stop.h, or exit_after).
+#include <atomic>
 #include <functional>
 #include <string>
 
@@ -17,6 +18,7 @@ struct ServerOptions {
   int port = 8080;                 // 0: any free port
   int jpeg_quality = 85;
   double exit_after = 0;           // s, then stop (0: until a signal)
+  const std::atomic<bool>* stop = nullptr;  // set: stop (an in-process server: the benchmark)
   // called once listening, with the URL to open (the token in it)
   std::function<void(const std::string& url)> on_listening;
 };

@@ -117,7 +117,7 @@ void runSessionLoop(viewer::Session& session, SharedState& state, const LoopOpti
       ls.unanswered.clear();
     }
     publishStatus(session, state, ls);
-    std::this_thread::sleep_until(now + period);
+    state.inbox.waitUntil(now + period);
   }
 }
 

@@ -5,6 +5,8 @@
 // io_context.
 #include <array>
 #include <atomic>
+#include <chrono>
+#include <condition_variable>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -30,10 +32,18 @@ class Inbox {
  public:
   static constexpr size_t kCapacity = 4096;
   bool push(Inbound in) {
-    std::lock_guard lock(mutex_);
-    if (items_.size() >= kCapacity) return false;
-    items_.push_back(std::move(in));
+    {
+      std::lock_guard lock(mutex_);
+      if (items_.size() >= kCapacity) return false;
+      items_.push_back(std::move(in));
+    }
+    arrived_.notify_one();
     return true;
+  }
+  // Sleeps until `until` or the next message, whichever is first (input is shown at once).
+  void waitUntil(std::chrono::steady_clock::time_point until) {
+    std::unique_lock lock(mutex_);
+    arrived_.wait_until(lock, until, [&] { return !items_.empty(); });
   }
   std::vector<Inbound> drain() {
     std::lock_guard lock(mutex_);
@@ -44,6 +54,7 @@ class Inbox {
 
  private:
   std::mutex mutex_;
+  std::condition_variable arrived_;
   std::vector<Inbound> items_;
 };
 
