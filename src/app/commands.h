@@ -72,9 +72,10 @@ struct CompareArgs {
 };
 int runCompare(const CompareArgs& args);
 
-enum class BenchWhat { All, Render, Still, Sweep, Vortex, View, Serve };  // View, Serve: not part of All
+enum class BenchWhat { All, Render, Still, Sweep, Vortex, View, Soak, Serve };  // View, Soak, Serve: not part of All
 struct BenchArgs : bench::BenchOptions {
   BenchWhat what = BenchWhat::All;  // scene: empty = the default scene
+  double video_s = 600;             // soak: seconds of video
 };
 int runBench(const BenchArgs& args);
 
