@@ -35,11 +35,12 @@ ambient_install_browser_deps() {
   if ! command -v npm >/dev/null 2>&1; then
     local sudo=""
     [ "$(id -u)" -ne 0 ] && sudo="sudo"
-    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends npm
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends npm || return 0
   fi
   [ -f "$dir/node_modules/.package-lock.json" ] && [ "$dir/node_modules/.package-lock.json" -nt "$dir/package-lock.json" ] && return 0
   echo "ambient: npm ci in tests/browser" >&2
-  (cd "$dir" && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund --loglevel=error)
+  (cd "$dir" && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund --loglevel=error) ||
+    echo "ambient: npm ci failed in tests/browser; the browser tests will be skipped" >&2
 }
 
 # configure and build into DIR (default build/, Release) with any extra cmake options, using

@@ -1,6 +1,8 @@
 // Binding and token checks.
 #include "web/access.h"
 
+#include <arpa/inet.h>
+
 #include <cctype>
 #include <random>
 #include <stdexcept>
@@ -26,6 +28,9 @@ std::string checkToken(std::string_view token) {
 }
 
 Access makeAccess(const std::string& bind, const std::string& token) {
+  unsigned char address[16];
+  if (bind != "localhost" && inet_pton(AF_INET, bind.c_str(), address) != 1 && inet_pton(AF_INET6, bind.c_str(), address) != 1)
+    throw std::invalid_argument("--bind " + bind + ": not an IPv4 or IPv6 address (e.g. 127.0.0.1, 0.0.0.0, ::1)");
   if (!token.empty()) {
     const std::string why = checkToken(token);
     if (!why.empty()) throw std::invalid_argument(why);

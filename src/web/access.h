@@ -21,7 +21,8 @@ std::string randomToken();
 // A token given with --token: 8 to 128 of [A-Za-z0-9_-]; an error message, or "" when good.
 std::string checkToken(std::string_view token);
 // The access of a server bound to `bind` with `token` (may be empty): a random token for a
-// non-local bind without one. Throws std::invalid_argument for a bad --token.
+// non-local bind without one. Throws std::invalid_argument for a bad --token, or a `bind`
+// that is neither an IP address nor "localhost".
 Access makeAccess(const std::string& bind, const std::string& token);
 
 // A request target split: "/files/a.png?token=x" -> path "/files/a.png"; query value by name.

@@ -12,7 +12,7 @@ else
 fi
 
 run help 0 "$AMBIENT" --help
-for sub in render simulate sweep view compare bench scene-keys; do
+for sub in render simulate sweep view serve compare bench scene-keys; do
   contains help help.out "$sub"
 done
 
@@ -27,6 +27,7 @@ check_help render --output --at --width --height --fps --frames --crf --preset -
 check_help simulate --csv --every --set
 check_help sweep --csv --jobs --set
 check_help view --set --paused --exit-after --screenshot Space F1 Tab wheel
+check_help serve --set --port --bind --token --out --paused "ssh -L 8080:localhost:8080" Space
 check_help compare --diff --max-abs --max-fraction
 check_help bench --frames --width --scene
 check_help scene-keys --markdown

@@ -41,6 +41,8 @@ TEST(ServeAccess, AGivenTokenIsRequiredEvenLocally) {
   EXPECT_THROW(makeAccess("0.0.0.0", "short"), std::invalid_argument);
   EXPECT_THROW(makeAccess("0.0.0.0", "has space in it"), std::invalid_argument);
   EXPECT_THROW(makeAccess("0.0.0.0", "a&token=b-c-d"), std::invalid_argument);
+  EXPECT_THROW(makeAccess("cluster-node", ""), std::invalid_argument);
+  EXPECT_THROW(makeAccess("127.0.0.1; rm", ""), std::invalid_argument);
 }
 
 TEST(ServeAccess, TargetsSplitIntoPathAndQuery) {
