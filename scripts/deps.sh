@@ -39,8 +39,10 @@ ambient_install_browser_deps() {
   fi
   [ -f "$dir/node_modules/.package-lock.json" ] && [ "$dir/node_modules/.package-lock.json" -nt "$dir/package-lock.json" ] && return 0
   echo "ambient: npm ci in tests/browser" >&2
-  (cd "$dir" && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund --loglevel=error) ||
-    echo "ambient: npm ci failed in tests/browser; the browser tests will be skipped" >&2
+  # a failure skips the browser tests on a developer's machine, and stops CI (CI=true)
+  (cd "$dir" && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund --loglevel=error) && return 0
+  echo "ambient: npm ci failed in tests/browser; the browser tests will be skipped" >&2
+  [ -z "${CI:-}" ]
 }
 
 # configure and build into DIR (default build/, Release) with any extra cmake options, using

@@ -9,16 +9,19 @@ import { fail, ok, sleep, startServer, status, waitStatus, stopServer } from './
 
 const [ambient, src, work, screenshotOut] = process.argv.slice(2);
 const CHROMIUM = '/usr/bin/chromium';
+// missing parts skip the test on a developer's machine, but fail it in CI (CI=true), where
+// scripts/test installed them and a skip would hide a broken install
+const SKIP = process.env.CI ? 1 : 77;
 let chromium;
 try {
   ({ chromium } = await import('playwright-core'));
 } catch (e) {
   console.log('skipped: playwright-core is not installed (npm ci in tests/browser)');
-  process.exit(77);
+  process.exit(SKIP);
 }
 if (!fs.existsSync(CHROMIUM)) {
   console.log('skipped: ' + CHROMIUM + ' is not installed');
-  process.exit(77);
+  process.exit(SKIP);
 }
 fs.rmSync(work, { recursive: true, force: true });
 fs.mkdirSync(work, { recursive: true });
