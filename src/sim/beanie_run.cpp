@@ -33,6 +33,14 @@ bool BeanieRun::advanceTo(double t) {
   return true;
 }
 
+bool BeanieRun::continueWith(BeanieSystemSpec spec) {
+  if (spec.beanies.size() != system_.spec().beanies.size() || !status().ok) return false;
+  // the integrator's right-hand side calls system_, so replacing it changes the dynamics
+  system_ = BeanieSystem(std::move(spec));
+  dp_.reset(t_, y_);
+  return dp_.status().ok;
+}
+
 const IntegratorStatus& BeanieRun::status() const {
   return start_status_.ok ? dp_.status() : start_status_;
 }

@@ -149,6 +149,11 @@ class BeanieRun {
   const IntegratorStatus& status() const;
   const BeanieSystem& system() const { return system_; }
   long rhsEvaluations() const { return dp_.rhsEvaluations(); }
+  double lastStepSize() const { return dp_.lastStepSize(); }  // s, the last accepted step
+  // Continues from the state at time() with `spec`'s parameters (a branch: the starts in `spec`
+  // are ignored; a driven platform keeps its position and velocity, and its acceleration follows
+  // the new drive). False, and nothing changed, when `spec` has another number of beanies.
+  bool continueWith(BeanieSystemSpec spec);
 
  private:
   BeanieSystem system_;

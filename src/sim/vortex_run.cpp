@@ -224,6 +224,7 @@ const VortexState& VortexRun::state() const { return impl_->state; }
 const IntegratorStatus& VortexRun::status() const { return impl_->status; }
 const std::vector<EjectionRecord>& VortexRun::ejections() const { return impl_->records; }
 long VortexRun::rhsEvaluations() const { return impl_->n_rhs; }
+double VortexRun::lastStepSize() const { return impl_->dp.lastStepSize(); }
 const VortexSystemSpec& VortexRun::spec() const { return impl_->spec; }
 
 double VortexRun::nextEjectionTime() const {

@@ -156,6 +156,7 @@ class VortexRun {
   const IntegratorStatus& status() const;
   const std::vector<EjectionRecord>& ejections() const;   // applied so far
   long rhsEvaluations() const;
+  double lastStepSize() const;           // s, the last accepted step
   const VortexSystemSpec& spec() const;
   // Time of the next ejection not yet applied (inf if none).
   double nextEjectionTime() const;

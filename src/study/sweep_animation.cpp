@@ -26,23 +26,6 @@ constexpr float kPlotAspect = 0.85f;
 // the value's caption, points of the run's scale
 constexpr float kCaptionPt = 40;
 
-// the first [figure] sweep panel, else one plotting the metric's natural column
-scene::PanelSpec curvePanel(const scene::SceneSpec& spec) {
-  scene::PanelSpec p;
-  const bool speed = spec.sweep.metric == scene::SweepMetric::MeanForwardSpeed;
-  p.kind = scene::PanelKind::Sweep;
-  p.y = speed ? scene::SweepY::XiMean : scene::SweepY::ThetaInf;
-  p.title = speed ? "mean forward speed" : "asymptotic headings";
-  for (const scene::PanelSpec& f : spec.figure.panels)
-    if (f.kind == scene::PanelKind::Sweep) {
-      p = f;
-      break;
-    }
-  // a drive-frequency sweep always shows where the band is
-  if (spec.sweep.drive_frequency && p.x != scene::SweepX::MassRatio)
-    p.marks = {scene::SweepMark::OmegaNat, scene::SweepMark::OmegaMod};
-  return p;
-}
 
 // an axis range over the whole curve (and on x its marks and band) with room for the larger
 // marker of the current value at either end: 8 % per side, in log10 units on a log axis
@@ -74,6 +57,23 @@ std::string caption(const scene::SweepSpec& sweep, double value) {
 }
 
 }  // namespace
+
+scene::PanelSpec sweepCurvePanel(const scene::SceneSpec& spec) {
+  scene::PanelSpec p;
+  const bool speed = spec.sweep.metric == scene::SweepMetric::MeanForwardSpeed;
+  p.kind = scene::PanelKind::Sweep;
+  p.y = speed ? scene::SweepY::XiMean : scene::SweepY::ThetaInf;
+  p.title = speed ? "mean forward speed" : "asymptotic headings";
+  for (const scene::PanelSpec& f : spec.figure.panels)
+    if (f.kind == scene::PanelKind::Sweep) {
+      p = f;
+      break;
+    }
+  // a drive-frequency sweep always shows where the band is
+  if (spec.sweep.drive_frequency && p.x != scene::SweepX::MassRatio)
+    p.marks = {scene::SweepMark::OmegaNat, scene::SweepMark::OmegaMod};
+  return p;
+}
 
 SweepAnimation::SweepAnimation(const scene::SceneDocument& doc, const std::vector<std::string>& sets,
                                const scene::SceneSpec& spec,
@@ -108,7 +108,7 @@ SweepAnimation::SweepAnimation(const scene::SceneDocument& doc, const std::vecto
 
   // axes fixed over the whole sweep; the whole curve drawn invisibly under every frame so that
   // the legend keeps the corner that suits the complete sweep
-  panel_ = curvePanel(spec);
+  panel_ = sweepCurvePanel(spec);
   full_ = sweepPlot({base_, base_.beanie(), "", panel_}, results_).plot;
   if (!full_.axes.xlim) full_.axes.xlim = paddedRange(full_, true);
   if (!full_.axes.ylim) full_.axes.ylim = paddedRange(full_, false);

@@ -19,6 +19,10 @@
 
 namespace ambient::study {
 
+// The response curve's panel: the first [figure] sweep panel, else one plotting the metric's
+// natural column; a drive-frequency sweep always marks ω_nat and ω_mod (and the band).
+scene::PanelSpec sweepCurvePanel(const scene::SceneSpec& spec);
+
 class SweepAnimation {
  public:
   // Builds every value's scene from `doc` with `sets` then "<parameter>=<value>" (a bad value is

@@ -1,21 +1,52 @@
 // The shared history of the current run.
 #include "viewer/history.h"
 
+#include <algorithm>
 #include <chrono>
 
 namespace ambient::viewer {
 
-void History::reset(long generation) {
-  std::lock_guard lock(mutex_);
+void History::clear(long generation) {
   samples_.clear();
   rows_.clear();
+  steps_.clear();
   extents_ = RunExtents();
   status_ = HistoryStatus();
   status_.generation = generation;
+}
+
+void History::reset(long generation) {
+  std::lock_guard lock(mutex_);
+  clear(generation);
   changed_.notify_all();
 }
 
-bool History::append(long generation, Sample sample) {
+void History::branch(long generation, long keep) {
+  std::lock_guard lock(mutex_);
+  keep = std::clamp<long>(keep, 0, static_cast<long>(samples_.size()));
+  samples_.resize(keep);
+  rows_.resize(keep);
+  steps_.resize(keep);
+  // the extents of what is kept (the fit camera must not remember the dropped future)
+  extents_ = RunExtents();
+  for (const Sample& s : samples_) extents_.add(s);
+  status_ = HistoryStatus();
+  status_.generation = generation;
+  status_.samples = keep;
+  status_.kept = keep;
+  if (keep > 0) status_.simulated_t = sampleTime(samples_.back());
+  changed_.notify_all();
+}
+
+void History::refuseBranch(long generation) {
+  std::lock_guard lock(mutex_);
+  if (generation != status_.generation) return;
+  clear(generation);
+  status_.branch_refused = true;
+  changed_.notify_all();
+}
+
+bool History::append(long generation, Sample sample, double step_s) {
   // the diagnostics row is computed outside the lock
   std::vector<double> row;
   diagnosticRow(sample, row);
@@ -25,6 +56,7 @@ bool History::append(long generation, Sample sample) {
   extents_.add(sample);
   samples_.push_back(std::move(sample));
   rows_.push_back(std::move(row));
+  steps_.push_back(step_s);
   status_.samples = static_cast<long>(samples_.size());
   changed_.notify_all();
   return true;

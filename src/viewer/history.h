@@ -17,12 +17,15 @@ struct HistoryStatus {
   bool complete = false;    // the run reached t_end (or failed)
   std::string error;        // why the run stopped early ("" = it did not)
   double simulated_t = 0;   // s, time of the last sample
+  long kept = 0;            // samples kept from the run before (a branch), 0 = simulated from t = 0
+  bool branch_refused = false;  // a branch was asked for but the system could not continue: from t = 0
 };
 
 // What a reader sees under the lock.
 struct HistoryData {
   const std::vector<Sample>& samples;
   const std::vector<std::vector<double>>& rows;  // diagnosticRow of each sample
+  const std::vector<double>& steps;              // s, the integrator's last step at each sample
   const RunExtents& extents;                     // of the samples so far
   const HistoryStatus& status;
 };
@@ -31,8 +34,13 @@ class History {
  public:
   // Empties the history for `generation` (newer than any before).
   void reset(long generation);
-  // Appends a sample of `generation`; false (and nothing stored) when that generation is stale.
-  bool append(long generation, Sample sample);
+  // Starts `generation` with the first `keep` samples of the current one (a branch).
+  void branch(long generation, long keep);
+  // Drops every sample of `generation` (still current) and marks it refused as a branch.
+  void refuseBranch(long generation);
+  // Appends a sample of `generation` with the integrator's last step there (s); false (and
+  // nothing stored) when that generation is stale.
+  bool append(long generation, Sample sample, double step_s = 0);
   // Marks `generation` complete, with `error` when it stopped early.
   void finish(long generation, const std::string& error);
 
@@ -41,7 +49,7 @@ class History {
   template <class Read>
   void read(Read&& read) const {
     std::lock_guard lock(mutex_);
-    read(HistoryData{samples_, rows_, extents_, status_});
+    read(HistoryData{samples_, rows_, steps_, extents_, status_});
   }
   // Blocks until `generation` holds more than `index` samples or is complete, at most
   // `timeout_s` seconds; true when the sample is there (tests and benchmarks).
@@ -50,10 +58,13 @@ class History {
   bool waitForComplete(long generation, double timeout_s) const;
 
  private:
+  void clear(long generation);  // under the lock
+
   mutable std::mutex mutex_;
   mutable std::condition_variable changed_;
   std::vector<Sample> samples_;
   std::vector<std::vector<double>> rows_;
+  std::vector<double> steps_;
   RunExtents extents_;
   HistoryStatus status_;
 };

@@ -1,5 +1,6 @@
 // Diagnostics: every diagnostics column at the sample on screen (energy and its drift, momenta,
-// the constraint residual, vortex count and gap: the columns of `ambient simulate`), and a live
+// the constraint residual, vortex count and gap: the columns of `ambient simulate`), the
+// integrator's step size there, and a live
 // plot of any column (drawn into the picture by ambient's plot code, see addPlot).
 #include <algorithm>
 #include <cmath>
@@ -13,11 +14,13 @@ namespace {
 void values(Session& session) {
   // the row at the sample on screen, and the first one for the energy drift
   std::vector<double> row, first;
+  double step = 0;
   const long k = session.shownSample();
   session.history().read([&](const HistoryData& h) {
     if (h.status.generation != session.generation() || k < 0 || k >= static_cast<long>(h.rows.size())) return;
     row = h.rows[k];
     first = h.rows.front();
+    step = h.steps[k];
   });
   if (row.empty()) {
     ImGui::TextUnformatted("simulating...");
@@ -32,6 +35,9 @@ void values(Session& session) {
   }
   const HistoryStatus st = session.status();
   ImGui::Text("sample %ld of %ld (every %.4g s)", k, st.samples, session.playback().timeline().sampleInterval());
+  // the integrator's last accepted step before this sample (adaptive: it follows the dynamics)
+  if (step > 0) ImGui::Text("step size %.3g s", step);
+  else ImGui::TextUnformatted("step size: none yet (the start)");
   // every column, name and value
   const float h = ImGui::GetTextLineHeightWithSpacing() * 5.5f;
   if (ImGui::BeginTable("columns", 2, ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg, ImVec2(0, h))) {

@@ -46,6 +46,11 @@ void choice(Session& session, const Choice& c) {
   refusal(session, c.key);
 }
 
+// s, the time of the latest branch
+double branchTime(const Session& session) {
+  return session.playback().timeline().sampleTime(session.segments().back().from);
+}
+
 }  // namespace
 
 void drawScenePanel(Session& session) {
@@ -53,7 +58,16 @@ void drawScenePanel(Session& session) {
   placeWindow(session, -10 * s, 10 * s, 310 * s, ImGui::GetIO().DisplaySize.y - 20 * s);
   if (ImGui::Begin("Scene")) {
     ImGui::TextWrapped("%s", session.spec().title.c_str());
-    ImGui::TextColored(kDim, "an edit simulates again from t = 0");
+    // where an edit re-simulates from: t = 0 (default) or the state at the playhead (a branch)
+    bool from_playhead = session.resimulateFromPlayhead();
+    ImGui::TextUnformatted("an edit simulates again from");
+    if (ImGui::RadioButton("t = 0", !from_playhead)) session.setResimulateFromPlayhead(false);
+    noteItem(session, "resimulate.start");
+    ImGui::SameLine();
+    if (ImGui::RadioButton("the playhead", from_playhead)) session.setResimulateFromPlayhead(true);
+    noteItem(session, "resimulate.playhead");
+    if (session.segments().size() > 1)
+      ImGui::TextColored(kDim, "branched at t = %s s", formatNumber(branchTime(session)).c_str());
     if (ImGui::Button("Undo all edits"))
       for (const std::string& o : session.edits().overrides()) session.unedit(o.substr(0, o.find('=')));
     const std::vector<Choice> choices = sceneChoices(session.spec());

@@ -25,6 +25,7 @@ constexpr Control kControls[] = {
     {"H, F1", "this help"},
     {"Esc", "quit"},
     {"Ctrl+click a field", "type a value (Enter applies it)"},
+    {"click the sweep curve", "load the run of that value"},
 };
 
 }  // namespace
@@ -74,6 +75,7 @@ void drawPanels(Session& session) {
   if (shown.scene) drawScenePanel(session);
   if (shown.view) drawViewPanel(session);
   if (shown.diagnostics) drawDiagnosticsPanel(session);
+  if (shown.sweep) drawSweepPanel(session);
   drawHelpPanel(session);
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // The session's Dear ImGui panels: Playback (with export), Scene parameters, View,
-// Diagnostics (with a live plot drawn by ambient's plot code) and Help. Each panel is a
+// Diagnostics (with a live plot drawn by ambient's plot code), Sweep (the response curve of a
+// [sweep]) and Help. Each panel is a
 // function of the session's public operations; call between UiContext::newFrame and endFrame.
 #include <string>
 
@@ -13,6 +14,7 @@ void drawPlaybackPanel(Session& session);
 void drawScenePanel(Session& session);
 void drawViewPanel(Session& session);
 void drawDiagnosticsPanel(Session& session);
+void drawSweepPanel(Session& session);
 void drawHelpPanel(Session& session);
 
 // The keyboard and mouse controls, one per line ("Space  play / pause"), for the Help panel and

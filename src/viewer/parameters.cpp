@@ -100,6 +100,23 @@ std::vector<Parameter> sceneParameters(const scene::SceneSpec& spec) {
   return out;
 }
 
+bool setsInitialState(const scene::SceneSpec& spec, const std::string& key) {
+  // (section, key) of the start keys, per system
+  using Keys = std::vector<std::pair<std::string, std::string>>;
+  static const std::map<std::string, Keys> starts = {
+      {"beanie", {{"beanie", "x"}, {"beanie", "y"}, {"beanie", "theta"}, {"beanie", "phi"}, {"beanie", "xd"},
+                  {"beanie", "yd"}, {"beanie", "thetad"}, {"beanie", "phid"}, {"platform", "x"},
+                  {"platform", "y"}, {"platform", "xd"}, {"platform", "yd"}}},
+      {"vortex", {{"body", "u"}, {"body", "v"}, {"vortex", "x"}, {"vortex", "y"}, {"vortex", "kappa"},
+                  {"neighbour", "x"}, {"neighbour", "y"}, {"neighbour", "impact_angle"}, {"neighbour", "kappa"}}}};
+  const auto it = starts.find(spec.system);
+  if (it == starts.end()) return false;
+  const auto section_key = tableKey(key);
+  for (const auto& k : it->second)
+    if (k == section_key) return true;
+  return false;
+}
+
 std::vector<Choice> sceneChoices(const scene::SceneSpec& spec) {
   if (spec.system != "beanie") return {};
   const std::vector<std::string> drives = {"free", "servo", "holonomic", "accel", "tethered"};

@@ -27,6 +27,9 @@ struct Choice {
 };
 
 std::vector<Parameter> sceneParameters(const scene::SceneSpec& spec);
+// Whether `key` only sets the state at t = 0 (a beanie's start, a free platform's start, a
+// vortex's place): a run continued from a later state does not depend on it.
+bool setsInitialState(const scene::SceneSpec& spec, const std::string& key);
 std::vector<Choice> sceneChoices(const scene::SceneSpec& spec);
 
 }  // namespace ambient::viewer

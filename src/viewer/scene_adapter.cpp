@@ -26,6 +26,7 @@ struct BeanieTraits {
   static Sample sample(const Run& r) { return viz::sampleBeanies(r.system(), r.time(), r.state()); }
   static void setExtents(View& v, const RunExtents& e) { v.setExtents(e.beanie); }
   static std::string error(const Run& r) { return r.status().message; }
+  static bool continueWith(Run& r, const scene::SceneSpec& s) { return r.continueWith(s.beanie()); }
   static std::vector<std::string> columns(const scene::SceneSpec& spec) {
     std::vector<std::string> c = {"t", "xp", "yp"};
     for (size_t i = 1; i <= spec.beanie().beanies.size(); ++i)
@@ -48,6 +49,7 @@ struct VortexTraits {
   static Sample sample(const Run& r) { return {r.time(), r.state()}; }
   static void setExtents(View& v, const RunExtents& e) { v.setExtents(e.vortex); }
   static std::string error(const Run& r) { return r.status().message; }
+  static bool continueWith(Run&, const scene::SceneSpec&) { return false; }  // not yet
   static std::vector<std::string> columns(const scene::SceneSpec&) {
     return {"t", "xc", "yc", "u", "v", "n_vortices", "energy", "Lx", "Ly", "min_gap"};
   }
@@ -61,6 +63,8 @@ class StepperOf : public Stepper {
   Sample sample() const override { return T::sample(*run_); }
   std::string error() const override { return T::error(*run_); }
   long rhsEvaluations() const override { return run_->rhsEvaluations(); }
+  double stepSize() const override { return run_->lastStepSize(); }
+  bool continueWith(const scene::SceneSpec& spec) override { return T::continueWith(*run_, spec); }
 
  private:
   std::unique_ptr<typename T::Run> run_;

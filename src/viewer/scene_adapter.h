@@ -39,6 +39,10 @@ class Stepper {
   virtual Sample sample() const = 0;  // at the last time advanced to
   virtual std::string error() const = 0;
   virtual long rhsEvaluations() const = 0;
+  virtual double stepSize() const = 0;  // s, the integrator's last accepted step
+  // Continues from the state at the last time advanced to with `spec`'s parameters (a branch);
+  // false, and nothing changed, when the system or the change does not allow it.
+  virtual bool continueWith(const scene::SceneSpec& spec) = 0;
 };
 
 // Pictures of a run from its history, width × height px: the frame at sample k shows the

@@ -13,6 +13,7 @@
 #include "render/ui_layer.h"
 #include "viewer/imgui_lock.h"
 #include "viewer/panels.h"
+#include "viewer/parameters.h"
 #include "viewer/ui_context.h"
 
 namespace ambient::viewer {
@@ -30,10 +31,14 @@ double videoSeconds(const scene::SceneSpec& s) {
   return s.render.duration > 0 ? s.render.duration : s.simulate.t_end;
 }
 
+bool sameGrid(const Timeline& a, const Timeline& b) {
+  return a.t_end == b.t_end && a.frames == b.frames && a.substeps == b.substeps;
+}
+
 }  // namespace
 
 Session::Session(const SessionOptions& o)
-    : doc_(std::make_unique<scene::SceneDocument>(o.scene)), scene_path_(o.scene), edits_(o.sets), width_(o.width), height_(o.height),
+    : doc_(std::make_shared<scene::SceneDocument>(o.scene)), scene_path_(o.scene), edits_(o.sets), width_(o.width), height_(o.height),
       ui_scale_(o.ui_scale) {
   std::lock_guard lock(imguiLock());
   spec_ = doc_->spec(edits_.overrides());
@@ -48,6 +53,7 @@ Session::Session(const SessionOptions& o)
 Session::~Session() {
   // the renderers and the ImGui context go under the lock (the export thread may be drawing)
   video_.cancel();
+  sweep_.reset();
   std::lock_guard lock(imguiLock());
   still_renderer_.reset();
   releaseTarget();
@@ -63,7 +69,8 @@ void Session::releaseTarget() {
   target_.reset();
 }
 
-void Session::applySpec(scene::SceneSpec spec, bool restart_simulation) {
+void Session::applySpec(scene::SceneSpec spec, bool restart_simulation, const std::string& edited_key) {
+  const Timeline before = Timeline::of(spec_);
   spec_ = std::move(spec);
   // a new timeline keeps the playhead where it was (clamped), speed and loop too
   const Playback old = playback_ ? *playback_ : Playback(Timeline::of(spec_), videoSeconds(spec_));
@@ -80,7 +87,29 @@ void Session::applySpec(scene::SceneSpec spec, bool restart_simulation) {
     const auto it = std::find_if(columns_.begin(), columns_.end(), [](const std::string& c) { return c == "xi1" || c == "u"; });
     plot_column_ = it == columns_.end() ? 1 : static_cast<int>(it - columns_.begin());
   }
-  if (restart_simulation) worker_->start(spec_, ++generation_);
+  updateSweep();
+  if (!restart_simulation) return;
+  if (from_playhead_ && !edited_key.empty() && branchSimulation(edited_key, before)) return;
+  segments_ = {RunSegment{spec_, 0}};
+  worker_->start(spec_, ++generation_);
+}
+
+bool Session::branchSimulation(const std::string& key, const Timeline& before) {
+  // the sample at the playhead (or the last one simulated, if the run is behind it) of the
+  // current run, on an unchanged sample grid; the initial state only matters from t = 0
+  if (!sameGrid(before, Timeline::of(spec_)) || setsInitialState(spec_, key)) return false;
+  long at = -1;
+  history_.read([&](const HistoryData& h) {
+    if (h.status.generation != generation_ || h.status.branch_refused) return;
+    at = std::min(playback_->sampleIndex(h.status.samples), h.status.samples - 1);
+  });
+  if (at <= 0) return false;
+  // latest edit wins: the parameters of later branches go with the samples they made
+  while (!segments_.empty() && segments_.back().from >= at) segments_.pop_back();
+  if (segments_.empty()) return false;
+  segments_.push_back(RunSegment{spec_, at});
+  worker_->branch(segments_, ++generation_, at + 1);
+  return true;
 }
 
 std::optional<std::string> Session::edit(const std::string& key, const std::string& value) {
@@ -94,7 +123,7 @@ std::optional<std::string> Session::edit(const std::string& key, const std::stri
   }
   refusals_.erase(key);
   edits_.set(key, value);
-  applySpec(std::move(candidate), Edits::affectsSimulation(key));
+  applySpec(std::move(candidate), Edits::affectsSimulation(key), key);
   return std::nullopt;
 }
 
@@ -107,7 +136,7 @@ std::optional<std::string> Session::unedit(const std::string& key) {
     return std::string(e.what());
   }
   edits_.erase(key);
-  applySpec(std::move(candidate), Edits::affectsSimulation(key));
+  applySpec(std::move(candidate), Edits::affectsSimulation(key), key);
   return std::nullopt;
 }
 
@@ -133,7 +162,7 @@ bool Session::reloadIfChanged() {
   if (t == file_time_) return false;
   file_time_ = t;
   try {
-    auto doc = std::make_unique<scene::SceneDocument>(scene_path_);
+    auto doc = std::make_shared<scene::SceneDocument>(scene_path_);
     scene::SceneSpec spec = doc->spec(edits_.overrides());
     doc_ = std::move(doc);
     reload_error_.clear();
@@ -303,6 +332,11 @@ viz::Frame Session::pictureFrame(Picture& picture, long& shown) {
 const image::Image& Session::render() {
   const auto t0 = Clock::now();
   std::lock_guard lock(imguiLock());
+  // a branch the system could not continue was simulated from t = 0 with the last parameters
+  if (segments_.size() > 1 && history_.status().branch_refused) {
+    segments_ = {RunSegment{segments_.back().spec, 0}};
+    message_ = "this system cannot continue from the playhead: simulated again from t = 0";
+  }
   ensureRenderer();
   if (!picture_) picture_ = makePicture(spec_, width_, height_);
 
@@ -312,6 +346,8 @@ const image::Image& Session::render() {
   widgets_.clear();
   plot_window_.reset();
   plot_rect_.reset();
+  sweep_window_.reset();
+  sweep_rect_.reset();
   if (panels_.all) drawPanels(*this);
   ui_->endFrame();
   relayout_ = false;
@@ -330,6 +366,7 @@ const image::Image& Session::render() {
     frame.height = height_;
   }
   addPlot(frame);
+  addSweepPlot(frame);
   // the picture, the panels over it in the same framebuffer, then the read back
   renderer_->draw(frame, *target_);
   target_->bind();
@@ -371,6 +408,13 @@ std::string Session::sceneText() const {
   std::vector<std::string> sets = edits_.with("render.at", formatNumber(playback_->time()));
   std::string head = "# saved by ambient view from " + scene_path_ + "\n";
   for (const std::string& o : sets) head += "#   --set " + o + "\n";
+  // after a branch the file holds the latest parameters from t = 0, which is not the run shown
+  if (segments_.size() > 1) {
+    const Timeline& tl = playback_->timeline();
+    head += "# note: the view re-simulated from the state at t =";
+    for (size_t i = 1; i < segments_.size(); ++i) head += " " + formatNumber(tl.sampleTime(segments_[i].from)) + " s";
+    head += " with edited parameters (a branch);\n# this file simulates the latest parameters from t = 0, so its frames differ from the view's\n";
+  }
   return head + doc_->text(sets);
 }
 

@@ -20,6 +20,7 @@
 #include "viewer/input.h"
 #include "viewer/playback.h"
 #include "viewer/sim_worker.h"
+#include "viewer/sweep_curve.h"
 #include "viewer/video_export.h"
 
 namespace ambient::render {
@@ -45,7 +46,7 @@ struct SessionOptions {
 // which panels are open
 struct PanelsShown {
   bool all = true;  // Tab hides every panel
-  bool playback = true, scene = true, view = true, diagnostics = true, help = false;
+  bool playback = true, scene = true, view = true, diagnostics = true, sweep = true, help = false;
 };
 
 class Session {
@@ -78,12 +79,22 @@ class Session {
   Playback& playback() { return *playback_; }
   const Playback& playback() const { return *playback_; }
   // Applies `key` = `value` (TOML text, as --set takes it) if the scene's validator accepts it;
-  // an edit of the simulation starts it again from t = 0. Returns the validator's message when
-  // it refuses (the scene is then unchanged), nothing when accepted.
+  // an edit of the simulation starts it again from t = 0, or with resimulateFromPlayhead() on,
+  // continues from the state at the playhead (a branch, see below). Returns the validator's
+  // message when it refuses (the scene is then unchanged), nothing when accepted.
   std::optional<std::string> edit(const std::string& key, const std::string& value);
   std::optional<std::string> unedit(const std::string& key);
   const std::map<std::string, std::string>& refusals() const { return refusals_; }
   const scene::SceneSpec& spec() const { return spec_; }
+  // Re-simulate from the playhead (default off: from t = 0). On, an edit of a parameter keeps
+  // the history up to the sample at the playhead and continues from its state with the new
+  // parameters (the runs before stay as they were up to their own branch times). An edit of
+  // the initial state or of the sample grid (t_end, fps, duration), a playhead at t = 0, or a
+  // system that cannot continue (status().branch_refused) simulates from t = 0 instead.
+  bool resimulateFromPlayhead() const { return from_playhead_; }
+  void setResimulateFromPlayhead(bool on) { from_playhead_ = on; }
+  // the parameters of the current run and the samples after which each applies
+  const std::vector<RunSegment>& segments() const { return segments_; }
   const Edits& edits() const { return edits_; }
   const History& history() const { return history_; }
   long generation() const { return generation_; }
@@ -100,6 +111,21 @@ class Session {
   void zoom(float x_px, float y_px, double factor);
   void fit();
   std::optional<CameraView> camera() const;
+
+  // --- sweep (scenes with a [sweep]): the response curve, computed on its own thread
+  bool hasSweep() const { return sweep_ != nullptr; }
+  SweepCurve* sweep() { return sweep_.get(); }
+  // Starts the curve again (after a cancel; an edit that changes it restarts it by itself).
+  void restartSweep();
+  // the swept parameter's value in the current scene, if the Scene panel knows it
+  std::optional<double> sweptValue() const;
+  // Loads sweep value i (sets the parameter to it; the session simulates that run).
+  std::optional<std::string> loadSweepValue(size_t i);
+  // the sweep value nearest to (x, y) px on the last drawn curve (within `radius_px`)
+  std::optional<size_t> sweepValueAt(float x, float y, float radius_px) const;
+  void setSweepPlotRect(const std::array<float, 4>& window, const std::array<float, 4>& plot);
+  // px of each computed value's point on the last drawn curve, in sweep order
+  const std::vector<std::array<float, 2>>& sweepPointsPx() const { return sweep_points_px_; }
 
   PanelsShown& panels() { return panels_; }
   int plotColumn() const { return plot_column_; }
@@ -130,7 +156,11 @@ class Session {
   void setMessage(const std::string& m) { message_ = m; }
 
  private:
-  void applySpec(scene::SceneSpec spec, bool restart_simulation);
+  // restart: simulate again; branch: an edit of `key` that may continue from the playhead
+  void applySpec(scene::SceneSpec spec, bool restart_simulation, const std::string& edited_key = "");
+  bool branchSimulation(const std::string& edited_key, const Timeline& before);
+  void updateSweep();
+  void addSweepPlot(viz::Frame& frame);
   void shortcut(Key key);
   void mouseOnScene(const InputEvent& event);
   void ensureRenderer();
@@ -140,13 +170,19 @@ class Session {
   void setCamera(const CameraView& c);
   std::optional<CameraView> currentCamera() const;
 
-  std::unique_ptr<scene::SceneDocument> doc_;
+  std::shared_ptr<const scene::SceneDocument> doc_;  // shared with the sweep thread
   std::string scene_path_;
   Edits edits_;
   scene::SceneSpec spec_;
   long generation_ = 0;
   History history_;
   std::unique_ptr<SimWorker> worker_;
+  std::vector<RunSegment> segments_;
+  bool from_playhead_ = false;
+  std::unique_ptr<SweepCurve> sweep_;
+  std::optional<std::array<float, 4>> sweep_window_, sweep_rect_;
+  // the last drawn curve: its points' px (per sweep value, NaN if not drawn)
+  std::vector<std::array<float, 2>> sweep_points_px_;
   std::unique_ptr<Playback> playback_;
   std::unique_ptr<UiContext> ui_;
   // the picture and the panels: an OSMesa target of width_ × height_, the renderer drawing the

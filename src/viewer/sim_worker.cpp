@@ -5,48 +5,34 @@
 
 namespace ambient::viewer {
 
-SimWorker::SimWorker(History& history) : history_(history), thread_([this] { loop(); }) {}
+SimWorker::SimWorker(History& history)
+    : history_(history), thread_(std::make_unique<LatestJobThread<Job>>([this](const Job& job) { run(job); })) {}
 
 SimWorker::~SimWorker() {
-  {
-    std::lock_guard lock(mutex_);
-    quit_ = true;
-    latest_ = -1;  // makes a running job stale
-  }
-  wake_.notify_all();
-  thread_.join();
+  latest_ = -1;  // makes a running job stale
+  thread_.reset();
 }
 
 void SimWorker::start(const scene::SceneSpec& spec, long generation) {
   history_.reset(generation);
-  {
-    std::lock_guard lock(mutex_);
-    pending_ = Job{spec, generation};
-    latest_ = generation;
-  }
-  wake_.notify_all();
+  latest_ = generation;
+  thread_->post(Job{{RunSegment{spec, 0}}, generation, 0});
 }
 
-void SimWorker::loop() {
-  for (;;) {
-    std::optional<Job> job;
-    {
-      std::unique_lock lock(mutex_);
-      wake_.wait(lock, [&] { return quit_ || pending_; });
-      if (quit_) return;
-      job.swap(pending_);
-    }
-    run(*job);
-  }
+void SimWorker::branch(std::vector<RunSegment> segments, long generation, long keep) {
+  history_.branch(generation, keep);
+  latest_ = generation;
+  thread_->post(Job{std::move(segments), generation, keep});
 }
 
 void SimWorker::run(const Job& job) {
   // the grid `ambient render` samples trails on, up to t_end exactly, so that the history holds
   // the very states a render of the same scene computes
-  const Timeline tl = Timeline::of(job.spec);
-  const std::unique_ptr<Stepper> run = makeStepper(job.spec);
-  Stepper& stepper = *run;
+  const Timeline tl = Timeline::of(job.segments.front().spec);
+  const std::unique_ptr<Stepper> owned = makeStepper(job.segments.front().spec);
+  Stepper& stepper = *owned;
   std::string error;
+  size_t segment = 0;
   for (long k = 0;; ++k) {
     if (latest_.load() != job.generation) break;
     const double t = std::min(tl.sampleTime(k), tl.t_end);
@@ -54,7 +40,16 @@ void SimWorker::run(const Job& job) {
       error = "simulation failed: " + stepper.error();
       break;
     }
-    if (!history_.append(job.generation, stepper.sample())) break;
+    // samples before `keep` are in the history already (the run before the branch)
+    if (k >= job.keep && !history_.append(job.generation, stepper.sample(), stepper.stepSize())) break;
+    // the next segment's parameters from this sample on
+    while (segment + 1 < job.segments.size() && job.segments[segment + 1].from == k) {
+      if (stepper.continueWith(job.segments[++segment].spec)) continue;
+      rhs_ += stepper.rhsEvaluations();
+      history_.refuseBranch(job.generation);
+      run(Job{{RunSegment{job.segments.back().spec, 0}}, job.generation, 0});
+      return;
+    }
     if (t >= tl.t_end) break;
   }
   rhs_ += stepper.rhsEvaluations();
