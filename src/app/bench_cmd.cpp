@@ -30,15 +30,18 @@ void benchView() {
   const std::filesystem::path scenes = std::filesystem::path(defaultScenePath()).parent_path();
   struct Case {
     const char *scene, *key, *a, *b;
+    int edits;
   };
-  for (const Case& c : {Case{"beanie_passive.toml", "beanie.1.phi", "1.0", "0.9"},
-                        Case{"fig5_4_impact_flow.toml", "neighbour.impact_angle", "0.0", "0.05"}}) {
+  for (const Case& c : {Case{"beanie_passive.toml", "beanie.1.phi", "1.0", "0.9", 41},
+                        Case{"fig5_4_impact_flow.toml", "neighbour.impact_angle", "0.0", "0.05", 9}}) {
     for (double at : {0.0, 10.0}) {
       const viewer::ViewBenchResult r =
-          viewer::benchmarkView((scenes / c.scene).string(), 1280, 720, 300, c.key, c.a, c.b, 9, at);
-      std::printf("view: %-24s 1280x720, panels open: %5.1f frames/s (median %.1f ms, CPU %.1f ms a frame); "
-                  "edit of %s at t = %g s to its first frame: median %.0f ms, max %.0f ms\n",
-                  c.scene, r.fps, r.frame_ms_median, r.cpu_ms_per_frame, c.key, at, r.edit_ms_median, r.edit_ms_max);
+          viewer::benchmarkView((scenes / c.scene).string(), 1280, 720, 300, c.key, c.a, c.b, c.edits, at);
+      std::printf("view: %-24s 1280x720, panels open: %5.1f frames/s (median %.1f ms, CPU %.1f ms a frame, %.1f ms with the panels hidden); "
+                  "%d edits of %s at t = %g s to their first frame: median %.0f ms, p95 %.0f ms, max %.0f ms\n",
+                  c.scene, r.fps, r.frame_ms_median, r.cpu_ms_per_frame, r.cpu_ms_per_frame_hidden, c.edits, c.key, at, r.edit_ms_median,
+                  r.edit_ms_p95, r.edit_ms_max);
+      std::fflush(stdout);
     }
   }
 }

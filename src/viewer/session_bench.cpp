@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <vector>
 
@@ -15,11 +16,14 @@ using Clock = std::chrono::steady_clock;
 
 double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
-double median(std::vector<double> v) {
+// the q-quantile (0..1) of v, the nearest rank
+double quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
+  const size_t rank = static_cast<size_t>(std::ceil(q * static_cast<double>(v.size())));
+  return v[std::clamp<size_t>(rank, 1, v.size()) - 1];
 }
+double median(const std::vector<double>& v) { return quantile(v, 0.5); }
 
 }  // namespace
 
@@ -50,6 +54,16 @@ ViewBenchResult benchmarkView(const std::string& scene, int width, int height, i
   r.cpu_ms_per_frame = 1000.0 * double(std::clock() - cpu0) / CLOCKS_PER_SEC / frames;
   r.frame_ms_median = median(per_frame);
 
+  // the same without the panels (Tab): what the panels cost
+  s.panels().all = false;
+  const std::clock_t cpu1 = std::clock();
+  for (int i = 0; i < frames / 3; ++i) {
+    s.tick(1.0 / 30);
+    s.render();
+  }
+  r.cpu_ms_per_frame_hidden = 1000.0 * double(std::clock() - cpu1) / CLOCKS_PER_SEC / (frames / 3);
+  s.panels().all = true;
+
   // edits: from the call to the first frame that shows the new run at the playhead
   std::vector<double> latency;
   s.playback().setPlaying(false);
@@ -63,6 +77,7 @@ ViewBenchResult benchmarkView(const std::string& scene, int width, int height, i
     s.waitForSimulation(600);
   }
   r.edit_ms_median = median(latency);
+  r.edit_ms_p95 = quantile(latency, 0.95);
   r.edit_ms_max = latency.empty() ? 0 : *std::max_element(latency.begin(), latency.end());
   return r;
 }

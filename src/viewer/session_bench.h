@@ -9,7 +9,9 @@ struct ViewBenchResult {
   double frame_ms_median = 0;     // per frame, median
   double cpu_ms_per_frame = 0;    // process CPU time (every thread, llvmpipe's too) per frame:
                                   // what other load on the machine does not change
+  double cpu_ms_per_frame_hidden = 0;  // the same with every panel hidden (Tab)
   double edit_ms_median = 0;      // an edit to the first frame drawn from the new run, median
+  double edit_ms_p95 = 0;         // 95th percentile
   double edit_ms_max = 0;
 };
 
