@@ -108,6 +108,22 @@ TEST(SessionBranch, TheLatestEditWinsAndTheDefaultStaysFromTheStart) {
   ASSERT_TRUE(s.waitForSimulation(120));
 }
 
+TEST(SessionBranch, ASystemThatCannotContinueSimulatesFromTheStart) {
+  // a vortex run cannot take new parameters midway yet: the edit runs from t = 0, and says so
+  Session s(options("fig5_4_impact_flow.toml", {"simulate.t_end=2.0"}));
+  ASSERT_TRUE(s.waitForSimulation(120));
+  s.setResimulateFromPlayhead(true);
+  s.playback().seek(1);
+  ASSERT_FALSE(s.edit("body.m", "4.0"));
+  ASSERT_TRUE(s.waitForSimulation(120));
+  EXPECT_TRUE(s.status().branch_refused);
+  EXPECT_EQ(s.status().kept, 0);
+  frames(s, 2);
+  EXPECT_EQ(s.segments().size(), 1u);
+  EXPECT_NE(s.message().find("cannot continue from the playhead"), std::string::npos);
+  EXPECT_EQ(s.shownGeneration(), s.generation());
+}
+
 TEST(SessionBranch, EverySampleKeepsTheIntegratorsStepSize) {
   Session s(options("fig3_8_trajectories.toml", {"platform.omega=1.2", "simulate.t_end=20.0"}));
   ASSERT_TRUE(s.waitForSimulation(120));
