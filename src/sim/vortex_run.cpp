@@ -202,6 +202,25 @@ VortexRun::VortexRun(VortexSystemSpec spec, IntegratorOptions options)
   if (m.checkOutside(m.state)) m.dp.reset(0.0, m.y);
 }
 
+bool VortexRun::continueWith(VortexSystemSpec spec) {
+  Impl& m = *impl_;
+  // the vortices' places are relative to the body's radius: a new radius has no such state
+  if (!m.status.ok || spec.body.R != m.body.R) return false;
+  std::stable_sort(spec.ejection.schedule.begin(), spec.ejection.schedule.end(),
+                   [](const ScheduledEjection& a, const ScheduledEjection& b) { return a.t < b.t; });
+  m.spec = std::move(spec);
+  // the new ejection times; those up to now count as applied
+  m.times = ejectionTimes(m.spec.ejection);
+  m.next = static_cast<int>(std::upper_bound(m.times.begin(), m.times.end(), m.t) - m.times.begin());
+  // the same vortices, centre, heading and impulse L; the body's mass and spin are the new ones
+  m.body.m = m.spec.body.m;
+  m.body.spin = m.spec.body.spin;
+  const VortexState& s = m.state;
+  m.adopt(VortexState(m.body, s.centre(), s.heading(), s.impulse(), s.x(), s.y(), s.kappa()));
+  m.dp.reset(m.t, m.y);
+  return m.dp.status().ok;
+}
+
 VortexRun::~VortexRun() = default;
 VortexRun::VortexRun(VortexRun&&) noexcept = default;
 VortexRun& VortexRun::operator=(VortexRun&&) noexcept = default;

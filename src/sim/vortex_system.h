@@ -158,6 +158,11 @@ class VortexRun {
   long rhsEvaluations() const;
   double lastStepSize() const;           // s, the last accepted step
   const VortexSystemSpec& spec() const;
+  // Continues from the state at time() with `spec`'s parameters (a branch): the same vortices,
+  // centre, heading and impulse L, the new body mass and spin (so the body's velocity follows
+  // from L), the new ejection schedule and gains (ejections due up to time() count as done).
+  // The starts in `spec` are ignored. False, and nothing changed, for another body radius.
+  bool continueWith(VortexSystemSpec spec);
   // Time of the next ejection not yet applied (inf if none).
   double nextEjectionTime() const;
 

@@ -107,7 +107,7 @@ bool setsInitialState(const scene::SceneSpec& spec, const std::string& key) {
       {"beanie", {{"beanie", "x"}, {"beanie", "y"}, {"beanie", "theta"}, {"beanie", "phi"}, {"beanie", "xd"},
                   {"beanie", "yd"}, {"beanie", "thetad"}, {"beanie", "phid"}, {"platform", "x"},
                   {"platform", "y"}, {"platform", "xd"}, {"platform", "yd"}}},
-      {"vortex", {{"body", "u"}, {"body", "v"}, {"vortex", "x"}, {"vortex", "y"}, {"vortex", "kappa"},
+      {"vortex", {{"body", "x"}, {"body", "y"}, {"body", "theta"}, {"body", "u"}, {"body", "v"}, {"vortex", "x"}, {"vortex", "y"}, {"vortex", "kappa"},
                   {"neighbour", "x"}, {"neighbour", "y"}, {"neighbour", "impact_angle"}, {"neighbour", "kappa"}}}};
   const auto it = starts.find(spec.system);
   if (it == starts.end()) return false;

@@ -49,7 +49,7 @@ struct VortexTraits {
   static Sample sample(const Run& r) { return {r.time(), r.state()}; }
   static void setExtents(View& v, const RunExtents& e) { v.setExtents(e.vortex); }
   static std::string error(const Run& r) { return r.status().message; }
-  static bool continueWith(Run&, const scene::SceneSpec&) { return false; }  // not yet
+  static bool continueWith(Run& r, const scene::SceneSpec& s) { return r.continueWith(s.vortex()); }
   static std::vector<std::string> columns(const scene::SceneSpec&) {
     return {"t", "xc", "yc", "u", "v", "n_vortices", "energy", "Lx", "Ly", "min_gap"};
   }

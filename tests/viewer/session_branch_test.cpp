@@ -108,13 +108,37 @@ TEST(SessionBranch, TheLatestEditWinsAndTheDefaultStaysFromTheStart) {
   ASSERT_TRUE(s.waitForSimulation(120));
 }
 
-TEST(SessionBranch, ASystemThatCannotContinueSimulatesFromTheStart) {
-  // a vortex run cannot take new parameters midway yet: the edit runs from t = 0, and says so
+TEST(SessionBranch, AVortexRunContinuesWithANewBodyMass) {
+  // a heavier cylinder from t = 1 s: the samples before stay, the body moves differently after
+  Session s(options("fig5_4_impact_flow.toml", {"simulate.t_end=2.0"}));
+  ASSERT_TRUE(s.waitForSimulation(120));
+  std::vector<std::vector<double>> old_rows;
+  s.history().read([&](const HistoryData& h) { old_rows = h.rows; });
+  s.setResimulateFromPlayhead(true);
+  s.playback().seek(1);
+  ASSERT_FALSE(s.edit("body.m", "12.0"));
+  ASSERT_EQ(s.segments().size(), 2u);
+  ASSERT_TRUE(s.waitForSimulation(120));
+  EXPECT_FALSE(s.status().branch_refused);
+  const long k = s.segments().back().from;
+  std::vector<std::vector<double>> rows;
+  s.history().read([&](const HistoryData& h) { rows = h.rows; });
+  ASSERT_EQ(rows.size(), old_rows.size());
+  for (long i = 0; i <= k; ++i) ASSERT_EQ(rows[i], old_rows[i]) << "sample " << i;
+  // the impulse L is kept and the mass is larger: the body's speed drops at the branch
+  const int u = column(s, "u"), v = column(s, "v");
+  const auto speed = [&](const std::vector<double>& r) { return std::hypot(r[u], r[v]); };
+  EXPECT_LT(speed(rows[k + 1]), speed(old_rows[k + 1]));
+}
+
+TEST(SessionBranch, AStateTheSystemCannotContinueSimulatesFromTheStart) {
+  // a new body radius leaves the vortices' places without meaning: the edit runs from t = 0,
+  // and the session says so
   Session s(options("fig5_4_impact_flow.toml", {"simulate.t_end=2.0"}));
   ASSERT_TRUE(s.waitForSimulation(120));
   s.setResimulateFromPlayhead(true);
   s.playback().seek(1);
-  ASSERT_FALSE(s.edit("body.m", "4.0"));
+  ASSERT_FALSE(s.edit("body.R", "1.05"));
   ASSERT_TRUE(s.waitForSimulation(120));
   EXPECT_TRUE(s.status().branch_refused);
   EXPECT_EQ(s.status().kept, 0);
