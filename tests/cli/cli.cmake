@@ -2,13 +2,19 @@
 # lib.sh). Each runs in its own directory under cli_out/ and is labelled `cli`; a script exits
 # 77 (skipped) when a tool it needs (ffprobe, ffmpeg) is missing.
 set(ambient_cli_dir ${CMAKE_CURRENT_LIST_DIR})
+# a sanitized build runs several times slower (the figure tests simulate sweeps three times)
+if(AMBIENT_SANITIZE)
+  set(ambient_cli_timeout 900)
+else()
+  set(ambient_cli_timeout 300)
+endif()
 
 # ambient_cli(NAME script.sh [args...]): bash script.sh AMBIENT SOURCE_DIR WORK_DIR args...
 function(ambient_cli name script)
   add_test(NAME cli_${name}
            COMMAND bash ${ambient_cli_dir}/${script} $<TARGET_FILE:ambient> ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/cli_out/${name} ${ARGN})
-  set_tests_properties(cli_${name} PROPERTIES LABELS cli TIMEOUT 300 SKIP_RETURN_CODE 77)
+  set_tests_properties(cli_${name} PROPERTIES LABELS cli TIMEOUT ${ambient_cli_timeout} SKIP_RETURN_CODE 77)
 endfunction()
 
 ambient_cli(bad_input bad_input.sh)

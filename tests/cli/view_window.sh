@@ -46,6 +46,13 @@ xdotool key Escape
 wait "$pid"
 echo "view exit $?" >view.rc
 INNER
+# Under `scripts/test --sanitize` the window process has LeakSanitizer off: it loads X11, GLX and
+# Mesa's DRI driver, which are built without frame pointers, so the leak checker cannot name
+# their exit-time allocations (240 bytes in 3 objects, reported against addresses it attributes
+# to the sanitizer's own runtime) and no suppression can match them. AddressSanitizer and UBSan
+# stay on here, and the session's own leaks are checked by the session tests (label viewer),
+# which run the same session without a window.
+if [ -n "${ASAN_OPTIONS:-}" ]; then export ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0"; fi
 run xvfb 0 timeout 120 xvfb-run -a -s "-screen 0 1600x900x24" bash inner.sh "$AMBIENT" "$SCENE"
 contains exit view.rc "view exit 0"
 if is_png shown.png && is_png window.png; then
