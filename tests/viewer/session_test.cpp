@@ -90,6 +90,26 @@ TEST(Session, DraggingTheFrequencyFieldIntoTheBandRaisesTheMeanSpeed) {
   EXPECT_GT(inside, 5 * std::abs(outside)) << "outside " << outside << " inside " << inside;
 }
 
+TEST(Session, TheKeysStillWorkAfterASliderDrag) {
+  // a panel that was just used does not keep the keys (a report from the browser test)
+  Session s(options("fig3_8_trajectories.toml", {"platform.omega=0.6"}));
+  ASSERT_TRUE(s.waitForSimulation(120));
+  frames(s, 3);
+  const auto r = s.widget("platform.omega");
+  ASSERT_TRUE(r);
+  const float x = (*r)[0] + 0.5f * (*r)[2], y = (*r)[1] + 0.5f * (*r)[3];
+  moveTo(s, x, y);
+  s.handle(MouseButton{0, true});
+  frames(s, 2);
+  moveTo(s, x + 40, y);
+  s.handle(MouseButton{0, false});
+  frames(s, 2);
+  EXPECT_GT(s.spec().beanie().platform.omega, 0.65);  // the drag edited the field
+  ASSERT_FALSE(s.playback().playing());
+  key(s, Key::Space);
+  EXPECT_TRUE(s.playback().playing());
+}
+
 TEST(Session, ScrubbingBackShowsTheEarlierFramesPixels) {
   Session s(options("beanie_passive.toml"));
   ASSERT_TRUE(s.waitForSimulation(60));
