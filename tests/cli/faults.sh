@@ -44,7 +44,9 @@ no_temps full-mp4 full-mp4.left
 
 # a full disk in a PNG sequence: the frames written so far stay, each one complete
 on_disk full-png 48k "$AMBIENT" render "$SCENE" -o frames/ $SMALL
-expect_failure full-png 4 "Write Error: No space left on device"
+# the disk fills inside libpng ("Write Error: …") or at our own write ("cannot write …"), depending
+# on where the 48 kB run out; both name the cause
+expect_failure full-png 4 "No space left on device"
 n=$(find full-png.left/frames -name 'frame_*.png' 2>/dev/null | wc -l)
 ok=1
 for f in full-png.left/frames/frame_*.png; do
