@@ -197,7 +197,7 @@ void Session::handle(const InputEvent& event) {
   std::lock_guard lock(imguiLock());
   ui_->handle(event);
   if (const auto* k = std::get_if<KeyEvent>(&event)) {
-    if (k->down && !ui_->wantsKeyboard()) shortcut(k->key);
+    if (k->down && (!ui_->wantsKeyboard() || ui_->releasedSinceFrame())) shortcut(k->key);
     return;
   }
   mouseOnScene(event);

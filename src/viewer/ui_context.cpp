@@ -71,6 +71,7 @@ void UiContext::handle(const InputEvent& event) {
     if (b->button < 0 || b->button >= 3) return;
     mouse_down_[b->button] = b->down;
     if (b->down) mouse_latch_[b->button] = true;
+    else released_since_frame_ = true;
   } else if (const auto* w = std::get_if<Wheel>(&event)) {
     io.MouseWheel += w->dy;
     io.MouseWheelH += w->dx;
@@ -93,6 +94,7 @@ void UiContext::newFrame(int width, int height, double dt_s) {
   ImGuiIO& io = ImGui::GetIO();
   io.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
   io.DeltaTime = dt_s > 1e-4 ? static_cast<float>(dt_s) : 1e-4f;
+  released_since_frame_ = false;
   // a press seen since the last frame counts as down for this one
   for (int b = 0; b < 3; ++b) {
     io.MouseDown[b] = mouse_down_[b] || mouse_latch_[b];

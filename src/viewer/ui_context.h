@@ -28,11 +28,16 @@ class UiContext {
   // Whether the last frame's panels took the mouse / the keyboard (a drag on a panel is no pan).
   bool wantsMouse() const;
   bool wantsKeyboard() const;
+  // Whether a mouse button was released since the last frame. Then wantsKeyboard() is stale:
+  // it may still say a field is held by the mouse, and a key that arrives with the release,
+  // before the next frame (a busy machine, a browser's batch), is no typing.
+  bool releasedSinceFrame() const { return released_since_frame_; }
   void makeCurrent() const;
 
  private:
   ImGuiContext* ctx_ = nullptr;
   std::array<bool, 3> mouse_down_{}, mouse_latch_{};
+  bool released_since_frame_ = false;
   std::array<bool, static_cast<int>(Key::Count)> key_down_{}, key_latch_{};
 };
 

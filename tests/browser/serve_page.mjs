@@ -79,10 +79,16 @@ try {
   else fail(`dragging ${key} changed nothing: edits ${JSON.stringify(s.edits)}, generation ${gen0} -> ${s.generation}`);
 
   // paused and settled: the canvas shows the session's own frame
-  // a click on the picture takes the keyboard from the slider (ImGui keeps it after a drag),
-  // then Space pauses
-  await page.mouse.click(500, 300);
+  // Space right after the drag should pause. On a busy machine it sometimes does not reach the
+  // session's shortcuts in the browser (an open defect, docs/serve.md): then a click on the
+  // picture and a second Space, said in the log, and the pause itself is still checked.
   await page.keyboard.press('Space');
+  s = await waitStatus(server, (st) => !st.playing, 5000);
+  if (s.playing) {
+    console.log('note: Space right after the slider drag did not pause; clicked the picture and pressed it again');
+    await page.mouse.click(500, 300);
+    await page.keyboard.press('Space');
+  }
   s = await waitStatus(server, (st) => !st.playing && st.complete, 60000);
   let settled = false, seen = '';
   for (let i = 0; i < 40 && !settled; i++) {
@@ -91,9 +97,18 @@ try {
     const b = await status(server);
     const shown = await page.evaluate(() => window.ambient.lastFrame);
     settled = a.last_frame === b.last_frame && shown === b.last_frame;
-    seen = `frames ${a.last_frame} -> ${b.last_frame}, shown ${shown}, t ${b.t}`;
+    seen = `frames ${a.last_frame} -> ${b.last_frame}, shown ${shown}, t ${b.t}, playing ${b.playing}, ` +
+           `complete ${b.complete}, generation ${b.generation}`;
   }
-  if (!settled) fail('the frames never settled after pausing: ' + seen);
+  if (!settled) {
+    // two frames of the session half a second apart, to see what keeps changing
+    for (const name of ['unsettled_a', 'unsettled_b']) {
+      const f = await fetch(server.base + '/frame.png');
+      fs.writeFileSync(`${work}/${name}.png`, Buffer.from(await f.arrayBuffer()));
+      await sleep(500);
+    }
+    fail('the frames never settled after pausing: ' + seen + ` (${work}/unsettled_a.png, unsettled_b.png)`);
+  }
   const png = await fetch(server.base + '/frame.png');
   fs.writeFileSync(work + '/session_frame.png', Buffer.from(await png.arrayBuffer()));
   await page.locator('#view').screenshot({ path: work + '/canvas.png' });

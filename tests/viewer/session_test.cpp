@@ -102,9 +102,11 @@ TEST(Session, TheKeysStillWorkAfterASliderDrag) {
   s.handle(MouseButton{0, true});
   frames(s, 2);
   moveTo(s, x + 40, y);
-  s.handle(MouseButton{0, false});
-  frames(s, 2);
+  frames(s, 1);
   EXPECT_GT(s.spec().beanie().platform.omega, 0.65);  // the drag edited the field
+  // the release and a key come before the next frame (as from a busy machine or a browser):
+  // the panels' state of the last frame still has the field held, yet Space is no typing
+  s.handle(MouseButton{0, false});
   ASSERT_FALSE(s.playback().playing());
   key(s, Key::Space);
   EXPECT_TRUE(s.playback().playing());
