@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "study/builtin_systems.h"
+#include "study/builtin_traits.h"
 #include "study/errors.h"
-#include "sim/beanie_system.h"
 
 namespace ambient::study {
 namespace {
@@ -13,16 +13,8 @@ namespace {
 class BeanieSampler : public RunSampler {
  public:
   explicit BeanieSampler(const scene::SceneSpec& spec)
-      : path_(spec.path), run_(spec.beanie(), spec.simulate.integrator()), n_(int(spec.beanie().beanies.size())) {
-    columns_ = {"t", "xp", "yp"};
-    for (int i = 1; i <= n_; ++i)
-      for (const char* c : {"x", "y", "theta", "phi", "xi", "J_LT", "J_RW"})
-        columns_.push_back(c + std::to_string(i));
-    for (const char* c : {"J_X", "J_Y", "energy", "constraint_residual"}) columns_.push_back(c);
-    // world positions last, so that the platform-frame columns keep their places
-    for (int i = 1; i <= n_; ++i)
-      for (const char* c : {"xw", "yw"}) columns_.push_back(c + std::to_string(i));
-  }
+      : path_(spec.path), run_(spec.beanie(), spec.simulate.integrator()), n_(int(spec.beanie().beanies.size())),
+        columns_(beanieColumns(n_)) {}
   const std::vector<std::string>& columns() const override { return columns_; }
   int agents() const override { return n_; }
 
@@ -30,23 +22,7 @@ class BeanieSampler : public RunSampler {
     // exact sample times by dense output, never "the nearest step"
     if (!run_.advanceTo(t))
       throw SimulationError("simulation of " + path_ + " failed: " + run_.status().message);
-    const sim::BeanieSystem& sys = run_.system();
-    const Eigen::VectorXd& y = run_.state();
-    const sim::BeanieDiagnostics d = sys.diagnostics(t, y);
-    const Eigen::Vector2d p = sys.platformPosition(y);
-    row = {t, p.x(), p.y()};
-    for (int i = 0; i < n_; ++i) {
-      const sim::BeaniePose b = sys.beanie(y, i);
-      const double xi = b.xd * std::cos(b.theta) + b.yd * std::sin(b.theta);  // forward speed
-      for (double v : {b.x, b.y, b.theta, b.phi, xi, d.J_LT[i], d.J_RW[i]}) row.push_back(v);
-    }
-    for (double v : {d.J_X, d.J_Y, d.energy, d.constraint_residual}) row.push_back(v);
-    // world frame: the platform translates without turning, so world = platform + relative
-    for (int i = 0; i < n_; ++i) {
-      const sim::BeaniePose b = sys.beanie(y, i);
-      row.push_back(p.x() + b.x);
-      row.push_back(p.y() + b.y);
-    }
+    beanieRow(BeanieSystem::sample(run_), row);
   }
 
  private:
@@ -65,10 +41,7 @@ class VortexSampler : public RunSampler {
   void sample(double t, std::vector<double>& row) override {
     if (!run_.advanceTo(t))
       throw SimulationError("simulation of " + path_ + " failed: " + run_.status().message);
-    const sim::VortexState& s = run_.state();
-    const sim::VortexDiagnostics d = s.diagnostics();
-    row = {t, s.centre().real(), s.centre().imag(), d.u, d.v, double(d.n_vortices), d.energy,
-           d.Lx, d.Ly, d.min_gap};
+    vortexRow(run_.time(), run_.state(), row);
   }
   // "vortices": t, k, x, y, kappa of every vortex now; "ejections": t, gamma, alpha of each so far
   std::vector<std::string> tableColumns(const std::string& table) const override {
@@ -89,8 +62,7 @@ class VortexSampler : public RunSampler {
  private:
   std::string path_;
   sim::VortexRun run_;
-  std::vector<std::string> columns_ = {"t", "xc", "yc", "u", "v", "n_vortices",
-                                       "energy", "Lx", "Ly", "min_gap"};
+  std::vector<std::string> columns_ = vortexColumns();
 };
 
 }  // namespace

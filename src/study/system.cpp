@@ -21,6 +21,11 @@ std::deque<SystemEntry> builtIn() {
   beanie.run = makeBeanieRun;
   beanie.sampler = makeBeanieSampler;
   beanie.animation = makeBeanieAnimation;
+  beanie.stepped = makeBeanieSteppedRun;
+  beanie.pictures = makeBeaniePictures;
+  beanie.parameters = beanieParameters;
+  beanie.choices = beanieChoices;
+  beanie.plot_column = "xi1";  // the first beanie's forward speed
   beanie.paths_panel = beaniePathsPanel;
   beanie.metric_columns = beanieMetricColumns;
   beanie.metric = evaluateBeanieMetric;
@@ -28,6 +33,10 @@ std::deque<SystemEntry> builtIn() {
   vortex.run = makeVortexRun;
   vortex.sampler = makeVortexSampler;
   vortex.animation = makeVortexAnimation;
+  vortex.stepped = makeVortexSteppedRun;
+  vortex.pictures = makeVortexPictures;
+  vortex.parameters = vortexParameters;
+  vortex.plot_column = "u";  // the body's speed
   vortex.paths_panel = vortexPathsPanel;
   vortex.snapshot_panel = vortexSnapshotPanel;
   return {beanie, vortex};

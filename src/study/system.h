@@ -12,7 +12,9 @@
 #include "scene/scene_spec.h"
 #include "scene/system_sections.h"
 #include "study/animation.h"
+#include "study/parameters.h"
 #include "study/run_sampler.h"
+#include "study/stepped_run.h"
 #include "study/timeline.h"
 
 namespace ambient::study {
@@ -37,6 +39,15 @@ struct SystemEntry {
   std::function<std::unique_ptr<RunSampler>(const scene::SceneSpec&)> sampler;
   std::function<std::unique_ptr<Animation>(const scene::SceneSpec&, const Timeline&, int width,
                                            int height)> animation;
+  // what an interactive front-end steps and draws (stepped_run.h); empty: made of the sampler
+  // (rows, no state) and the animation (a frame at each sample's time)
+  std::function<std::unique_ptr<SteppedRun>(const scene::SceneSpec&)> stepped;
+  std::function<std::unique_ptr<SamplePictures>(const scene::SceneSpec&, int width, int height)> pictures;
+  // what an interactive front-end lists to edit (parameters.h; empty: only [simulate] t_end),
+  // and the column its live plot shows first ("": the first after t)
+  std::function<void(const scene::SceneSpec&, std::vector<Parameter>&)> parameters;
+  std::function<std::vector<Choice>(const scene::SceneSpec&)> choices;
+  std::string plot_column;
   // optional (empty: the panel kind or the metric is refused for this system)
   std::function<PanelPlot(const PanelContext&, const std::vector<PanelRun>&)> paths_panel;
   std::function<PanelPlot(const PanelContext&)> snapshot_panel;

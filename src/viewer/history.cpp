@@ -9,20 +9,16 @@ void History::reset(long generation) {
   std::lock_guard lock(mutex_);
   samples_.clear();
   rows_.clear();
-  extents_ = RunExtents();
   status_ = HistoryStatus();
   status_.generation = generation;
   changed_.notify_all();
 }
 
 bool History::append(long generation, Sample sample) {
-  // the diagnostics row is computed outside the lock
-  std::vector<double> row;
-  diagnosticRow(sample, row);
+  std::vector<double> row = sample.row;  // copied outside the lock
   std::lock_guard lock(mutex_);
   if (generation != status_.generation || status_.complete) return false;
   status_.simulated_t = sampleTime(sample);
-  extents_.add(sample);
   samples_.push_back(std::move(sample));
   rows_.push_back(std::move(row));
   status_.samples = static_cast<long>(samples_.size());

@@ -22,8 +22,7 @@ struct HistoryStatus {
 // What a reader sees under the lock.
 struct HistoryData {
   const std::vector<Sample>& samples;
-  const std::vector<std::vector<double>>& rows;  // diagnosticRow of each sample
-  const RunExtents& extents;                     // of the samples so far
+  const std::vector<std::vector<double>>& rows;  // the row of each sample (diagnosticColumns)
   const HistoryStatus& status;
 };
 
@@ -41,7 +40,7 @@ class History {
   template <class Read>
   void read(Read&& read) const {
     std::lock_guard lock(mutex_);
-    read(HistoryData{samples_, rows_, extents_, status_});
+    read(HistoryData{samples_, rows_, status_});
   }
   // Blocks until `generation` holds more than `index` samples or is complete, at most
   // `timeout_s` seconds; true when the sample is there (tests and benchmarks).
@@ -54,7 +53,6 @@ class History {
   mutable std::condition_variable changed_;
   std::vector<Sample> samples_;
   std::vector<std::vector<double>> rows_;
-  RunExtents extents_;
   HistoryStatus status_;
 };
 

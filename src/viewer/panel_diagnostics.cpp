@@ -1,5 +1,5 @@
 // Diagnostics: every diagnostics column at the sample on screen (energy and its drift, momenta,
-// the constraint residual, vortex count and gap: the columns of `ambient simulate`), and a live
+// the constraint residual, counts and gaps: the columns of `ambient simulate`), and a live
 // plot of any column (drawn into the picture by ambient's plot code, see addPlot).
 #include <algorithm>
 #include <cmath>

@@ -1,32 +1,12 @@
 #pragma once
-// The scene's editable parameters, per system, with units and the validator's limits: what the
-// Scene panel lists. The limits only shape the widgets; the scene's validator decides.
-#include <string>
-#include <vector>
-
-#include "scene/scene_spec.h"
+// The Scene panel's parameters: the study layer's tables of the scene's system (study/parameters.h).
+#include "study/parameters.h"
 
 namespace ambient::viewer {
 
-struct Parameter {
-  std::string group;   // "platform", "beanie 1", "simulate"
-  std::string key;     // --set key, "beanie.1.m"
-  std::string label;   // "m"
-  std::string unit;    // "kg" ("" = none)
-  std::string limit;   // the validator's rule: "> 0", ">= 0", "" (any finite number)
-  double value = 0;    // in the current spec
-  double min = 0, max = 0;  // widget range (min == max: unbounded)
-  double speed = 0.01;      // widget drag speed per px
-};
-
-// a parameter chosen from names ("drive", "controller")
-struct Choice {
-  std::string group, key, label;
-  std::vector<std::string> options;
-  int current = 0;
-};
-
-std::vector<Parameter> sceneParameters(const scene::SceneSpec& spec);
-std::vector<Choice> sceneChoices(const scene::SceneSpec& spec);
+using study::Choice;
+using study::Parameter;
+using study::sceneChoices;
+using study::sceneParameters;
 
 }  // namespace ambient::viewer

@@ -11,6 +11,7 @@
 #include "image/png.h"
 #include "render/offscreen_renderer.h"
 #include "render/ui_layer.h"
+#include "study/parameters.h"
 #include "viewer/imgui_lock.h"
 #include "viewer/panels.h"
 #include "viewer/ui_context.h"
@@ -75,9 +76,9 @@ void Session::applySpec(scene::SceneSpec spec, bool restart_simulation) {
   picture_.reset();
   still_picture_.reset();
   columns_ = diagnosticColumns(spec_);
-  // the plotted column: the first beanie's forward speed, or the body's speed, by default
+  // the plotted column: the one the system names, by default
   if (plot_column_ <= 0 || plot_column_ >= static_cast<int>(columns_.size())) {
-    const auto it = std::find_if(columns_.begin(), columns_.end(), [](const std::string& c) { return c == "xi1" || c == "u"; });
+    const auto it = std::find(columns_.begin(), columns_.end(), study::defaultPlotColumn(spec_));
     plot_column_ = it == columns_.end() ? 1 : static_cast<int>(it - columns_.begin());
   }
   if (restart_simulation) worker_->start(spec_, ++generation_);
@@ -293,7 +294,7 @@ viz::Frame Session::pictureFrame(Picture& picture, long& shown) {
     const long k = playback_->sampleIndex(h.status.samples);
     const long want = static_cast<long>(std::floor(playback_->time() / playback_->timeline().sampleInterval() + 1e-6));
     if (k < 0 || (k < want && !h.status.complete)) return;
-    frame = picture.frame(h.samples, k, h.extents);
+    frame = picture.frame(h.samples, k);
     shown = k;
   });
   if (!frame) return {};

@@ -51,7 +51,7 @@ void SimWorker::run(const Job& job) {
     if (latest_.load() != job.generation) break;
     const double t = std::min(tl.sampleTime(k), tl.t_end);
     if (!stepper.advanceTo(t)) {
-      error = "simulation failed: " + stepper.error();
+      error = "simulation failed: " + stepper.failure();
       break;
     }
     if (!history_.append(job.generation, stepper.sample())) break;

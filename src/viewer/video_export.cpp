@@ -58,15 +58,13 @@ void VideoExport::run(scene::SceneSpec spec, std::string path) {
 
     // the whole run first (the "fit" camera frames all of it), on the render's sample grid
     std::vector<Sample> samples;
-    RunExtents extents;
     const std::unique_ptr<Stepper> run = makeStepper(spec);
     Stepper& stepper = *run;
     for (long k = 0;; ++k) {
       if (cancel_) return finish("cancelled");
       const double t = std::min(tl.sampleTime(k), tl.t_end);
-      if (!stepper.advanceTo(t)) return finish("simulation failed: " + stepper.error());
+      if (!stepper.advanceTo(t)) return finish("simulation failed: " + stepper.failure());
       samples.push_back(stepper.sample());
-      extents.add(samples.back());
       if (t >= tl.t_end) break;
     }
 
@@ -100,7 +98,7 @@ void VideoExport::run(scene::SceneSpec spec, std::string path) {
         return finish("cancelled");
       }
       const long k = std::min<long>(static_cast<long>(i) * tl.substeps, last);
-      const viz::Frame frame = picture->frame(samples, k, extents);
+      const viz::Frame frame = picture->frame(samples, k);
       {
         std::lock_guard lock(imguiLock());
         renderer->draw(frame, image);

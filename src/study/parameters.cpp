@@ -1,13 +1,14 @@
-// The parameter tables of the two systems.
-#include "viewer/parameters.h"
+// The parameter tables of the built-in systems, and the lists of any registered one.
+#include "study/parameters.h"
 
 #include <cmath>
-#include <map>
 #include <utility>
 
 #include "scene/scene_keys.h"
+#include "study/builtin_systems.h"
+#include "study/system.h"
 
-namespace ambient::viewer {
+namespace ambient::study {
 namespace {
 
 // the key's section as the validator's table names it: "beanie.2.m" -> ("beanie", "m")
@@ -31,6 +32,8 @@ void add(std::vector<Parameter>& out, const std::string& group, const std::strin
   if (p.limit.rfind("\u2265 0", 0) == 0 || p.limit.rfind(">= 0", 0) == 0) p.min = 0, p.max = 1e9;
   out.push_back(p);
 }
+
+}  // namespace
 
 void beanieParameters(const scene::SceneSpec& spec, std::vector<Parameter>& out) {
   const sim::PlatformParams& pl = spec.beanie().platform;
@@ -88,22 +91,24 @@ void vortexParameters(const scene::SceneSpec& spec, std::vector<Parameter>& out)
   }
 }
 
-}  // namespace
-
 std::vector<Parameter> sceneParameters(const scene::SceneSpec& spec) {
-  // the parameter table of each system, by its [scene] system name
-  using Table = void (*)(const scene::SceneSpec&, std::vector<Parameter>&);
-  static const std::map<std::string, Table> tables = {{"beanie", beanieParameters}, {"vortex", vortexParameters}};
+  // the table the scene's system registered (none: only the run's length)
   std::vector<Parameter> out;
-  if (auto it = tables.find(spec.system); it != tables.end()) it->second(spec, out);
+  if (const SystemEntry& e = systemOf(spec); e.parameters) e.parameters(spec, out);
   add(out, "simulate", "simulate.t_end", "t_end", spec.simulate.t_end, 0.1);
   return out;
 }
 
-std::vector<Choice> sceneChoices(const scene::SceneSpec& spec) {
-  if (spec.system != "beanie") return {};
+std::vector<Choice> beanieChoices(const scene::SceneSpec& spec) {
   const std::vector<std::string> drives = {"free", "servo", "holonomic", "accel", "tethered"};
   return {{"platform", "platform.drive", "drive", drives, static_cast<int>(spec.beanie().platform.drive)}};
 }
 
-}  // namespace ambient::viewer
+std::vector<Choice> sceneChoices(const scene::SceneSpec& spec) {
+  const SystemEntry& e = systemOf(spec);
+  return e.choices ? e.choices(spec) : std::vector<Choice>{};
+}
+
+std::string defaultPlotColumn(const scene::SceneSpec& spec) { return systemOf(spec).plot_column; }
+
+}  // namespace ambient::study

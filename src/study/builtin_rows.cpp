@@ -1,0 +1,46 @@
+// The sampler's columns and rows of the built-in systems (builtin_traits.h): one definition,
+// used by `ambient simulate`, the figures' time series and the viewer's diagnostics alike.
+#include <cmath>
+
+#include "study/builtin_traits.h"
+
+namespace ambient::study {
+
+std::vector<std::string> beanieColumns(int n) {
+  std::vector<std::string> c = {"t", "xp", "yp"};
+  for (int i = 1; i <= n; ++i)
+    for (const char* name : {"x", "y", "theta", "phi", "xi", "J_LT", "J_RW"}) c.push_back(name + std::to_string(i));
+  for (const char* name : {"J_X", "J_Y", "energy", "constraint_residual"}) c.push_back(name);
+  // world positions last, so that the platform-frame columns keep their places
+  for (int i = 1; i <= n; ++i)
+    for (const char* name : {"xw", "yw"}) c.push_back(name + std::to_string(i));
+  return c;
+}
+
+void beanieRow(const viz::BeanieSample& s, std::vector<double>& row) {
+  const Eigen::Vector2d& p = s.platform;
+  row = {s.t, p.x(), p.y()};
+  for (size_t i = 0; i < s.beanies.size(); ++i) {
+    const sim::BeaniePose& b = s.beanies[i];
+    const double xi = b.xd * std::cos(b.theta) + b.yd * std::sin(b.theta);  // forward speed, m/s
+    for (double v : {b.x, b.y, b.theta, b.phi, xi, s.diag.J_LT[i], s.diag.J_RW[i]}) row.push_back(v);
+  }
+  for (double v : {s.diag.J_X, s.diag.J_Y, s.diag.energy, s.diag.constraint_residual}) row.push_back(v);
+  // world frame: the platform translates without turning, so world = platform + relative
+  for (const sim::BeaniePose& b : s.beanies) {
+    row.push_back(p.x() + b.x);
+    row.push_back(p.y() + b.y);
+  }
+}
+
+std::vector<std::string> vortexColumns() {
+  return {"t", "xc", "yc", "u", "v", "n_vortices", "energy", "Lx", "Ly", "min_gap"};
+}
+
+void vortexRow(double t, const sim::VortexState& s, std::vector<double>& row) {
+  const sim::VortexDiagnostics d = s.diagnostics();
+  const auto c = s.centre();
+  row = {t, c.real(), c.imag(), d.u, d.v, double(d.n_vortices), d.energy, d.Lx, d.Ly, d.min_gap};
+}
+
+}  // namespace ambient::study

@@ -1,0 +1,64 @@
+#pragma once
+// What the study layer needs of each built-in system, once: its run, its view, one instant of
+// it (Sample), the region it visits (Extents) and the row of its sampler's columns. The
+// animation (grid_animation.h), the sampler (run_sampler.cpp) and the stepped run with its
+// pictures (stepped_run.h) are all made of these. Internal to study/.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "scene/scene_spec.h"
+#include "sim/beanie_system.h"
+#include "sim/vortex_system.h"
+#include "viz/beanie_view.h"
+#include "viz/vortex_view.h"
+
+namespace ambient::study {
+
+// the sampler's columns and one row of them (run_sampler.h lists them)
+std::vector<std::string> beanieColumns(int beanies);
+void beanieRow(const viz::BeanieSample& s, std::vector<double>& row);
+std::vector<std::string> vortexColumns();
+void vortexRow(double t, const sim::VortexState& s, std::vector<double>& row);
+
+struct BeanieSystem {
+  using Run = sim::BeanieRun;
+  using View = viz::BeanieView;
+  using Extents = viz::BeanieExtents;
+  using Sample = viz::BeanieSample;
+  static std::unique_ptr<Run> makeRun(const scene::SceneSpec& s) {
+    return std::make_unique<Run>(s.beanie(), s.simulate.integrator());
+  }
+  static View makeView(const scene::SceneSpec& s, int w, int h) {
+    return View(s.view, s.beanie(), s.title, s.render.scale, w, h);
+  }
+  static Sample sample(const Run& r) { return viz::sampleBeanies(r.system(), r.time(), r.state()); }
+  static void addExtent(Extents& e, const Run& r) { e.add(sample(r)); }
+  static void addSampleExtent(Extents& e, const Sample& s) { e.add(s); }
+  static viz::Frame build(const View& v, const viz::BeanieHistory& h, double t) { return v.build(h, t); }
+  static std::vector<std::string> columns(const scene::SceneSpec& s) {
+    return beanieColumns(static_cast<int>(s.beanie().beanies.size()));
+  }
+  static void row(const Sample& s, std::vector<double>& row) { beanieRow(s, row); }
+};
+
+struct VortexSystem {
+  using Run = sim::VortexRun;
+  using View = viz::VortexView;
+  using Extents = viz::VortexExtents;
+  using Sample = viz::VortexSample;
+  static std::unique_ptr<Run> makeRun(const scene::SceneSpec& s) {
+    return std::make_unique<Run>(s.vortex(), s.simulate.integrator());
+  }
+  static View makeView(const scene::SceneSpec& s, int w, int h) {
+    return View(s.view, s.vortex().ejection, s.title, s.render.scale, w, h);
+  }
+  static Sample sample(const Run& r) { return {r.time(), r.state()}; }
+  static void addExtent(Extents& e, const Run& r) { e.add(r.state()); }
+  static void addSampleExtent(Extents& e, const Sample& s) { e.add(s.state); }
+  static viz::Frame build(const View& v, const viz::VortexHistory& h, double t) { return v.build(h, t); }
+  static std::vector<std::string> columns(const scene::SceneSpec&) { return vortexColumns(); }
+  static void row(const Sample& s, std::vector<double>& row) { vortexRow(s.t, s.state, row); }
+};
+
+}  // namespace ambient::study
