@@ -36,6 +36,7 @@ void readScene(Section& top, SceneSpec& spec) {
   s.finish();
   system(spec).read(top, spec);
   readSimulate(top, spec);
+  readEvents(top, spec);
   readRender(top, spec);
   readView(top, spec);
   readSweep(top, spec);

@@ -16,6 +16,8 @@ constexpr long kMaxFamilyRuns = 1'000;
 // ejections (count, or schedule entries), each of which adds a pair
 constexpr long kMaxInitialVortices = 2'000;
 constexpr int kMaxEjections = 2'000;
+// [[event]] entries of one scene (each force switch restarts the integrator twice)
+constexpr long kMaxEvents = 10'000;
 // rows of one `ambient simulate` table (about 2 GB of CSV for a two-beanie scene)
 constexpr long kMaxCsvRows = 10'000'000;
 

@@ -50,12 +50,38 @@ size_t parseIndex(const std::string& digits) {
   return error == std::errc() && end == digits.data() + digits.size() ? idx : SIZE_MAX;
 }
 
+// "name+={...}": appends one table to the top-level [[name]] list (creating it); returns its
+// dotted key ("event.3") for error locations
+std::string appendTable(toml::table& root, const std::string& option, size_t plus) {
+  const std::string where = "--set " + option;
+  const std::string name = option.substr(0, plus);
+  if (name.empty() || name.find('.') != std::string::npos)
+    throw SceneError(where + ": '+=' appends to a top-level list of tables, e.g. event+={kind = \"vortex\", t = 1}");
+  toml::table entry;
+  try {
+    toml::table parsed = toml::parse("v = " + option.substr(plus + 2));
+    const toml::table* t = parsed.get("v") ? parsed.get("v")->as_table() : nullptr;
+    if (!t) throw SceneError(where + ": the value after '+=' must be an inline table {key = value, ...}");
+    entry = *t;
+  } catch (const toml::parse_error& e) {
+    throw SceneError(where + ": the value after '+=' is not a TOML inline table (" + std::string(e.description()) + ")");
+  }
+  toml::node* n = root.get(name);
+  if (!n) n = root.insert_or_assign(name, toml::array{}).first->second.as_array();
+  toml::array* a = n->as_array();
+  if (!a || (!a->empty() && !a->is_array_of_tables()))
+    throw SceneError(where + ": '" + name + "' is not a list of tables ([[" + name + "]])");
+  a->push_back(std::move(entry));
+  return name + "." + std::to_string(a->size());
+}
+
 // puts one override into the document; returns its dotted key for error locations
 std::string applyOverride(toml::table& root, const std::string& option) {
   const std::string where = "--set " + option;
   const size_t eq = option.find('=');
   if (eq == std::string::npos || eq == 0)
     throw SceneError(where + ": expected key=value (e.g. platform.M=2.5)");
+  if (option[eq - 1] == '+') return appendTable(root, option, eq - 1);
   const std::vector<std::string> parts = splitDots(option.substr(0, eq));
   if (parts.size() < 2)
     throw SceneError(where + ": the key needs a section, e.g. platform.M or beanie.1.phi");

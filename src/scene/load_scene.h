@@ -19,7 +19,8 @@ class SceneDocument {
   ~SceneDocument();
   SceneDocument(SceneDocument&&) noexcept;
 
-  // Applies `overrides` ("section.key=value", "beanie.2.phi=0.5": [[arrays]] numbered from 1)
+  // Applies `overrides` ("section.key=value", "beanie.2.phi=0.5": [[arrays]] numbered from 1;
+  // "name+={k = v, ...}" appends a table to the top-level [[name]] list, e.g. an [[event]])
   // on a copy of the document and validates it. Throws SceneError naming the file position or
   // the --set option of the bad value.
   SceneSpec spec(const std::vector<std::string>& overrides = {}) const;

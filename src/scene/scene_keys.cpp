@@ -26,6 +26,12 @@ const std::vector<SectionInfo>& sceneSections() {
       {"sweep", "[sweep]", "beanie",
        "One parameter stepped over values, one metric per value (`ambient sweep`, `render "
        "--sweep`, sweep panels). Give exactly one of linspace, logspace, values."},
+      {"event", "[[event]]", "beanie, vortex",
+       "Timed perturbations, honoured by `simulate`, `render`, figures and sweeps (what `ambient view` "
+       "records): kind = \"force\" (beanie scenes) pushes the platform or a beanie with a constant "
+       "force over [t, t + duration); kind = \"vortex\" puts a point vortex into the fluid at t; kind = "
+       "\"ejection\" ejects a pair at t (vortex scenes). A key of another kind is refused. Model: "
+       "docs/model/beanie.md, docs/model/vortex.md."},
       {"figure", "[figure]", "all", "A still of plot panels (`ambient render … -o fig.png`)."},
       {"panel", "[[figure.panel]]", "all", "One plot or picture of a [figure] each."},
   };
@@ -159,6 +165,25 @@ const std::vector<KeyInfo>& sceneKeys() {
       {"neighbour", "d", T::Number, "0.1", "m", "> 0", "stand-off from the neighbour's wall"},
       {"neighbour", "start", T::Choice, "free_space", "", "free_space, rest",
        "free_space: the cylinder starts as if the pair came from far away; rest: at rest"},
+      // [[event]]
+      {"event", "kind", T::Choice, "(required)", "", "force, vortex, ejection",
+       "force: beanie scenes; vortex, ejection: vortex scenes", kFreeDefault},
+      {"event", "t", T::Number, "(required)", "s", "≥ 0, ≤ t_end", "when it happens (a force: when it starts)",
+       kFreeDefault},
+      {"event", "duration", T::Number, "(required)", "s", "> 0, t + duration ≤ t_end",
+       "force: how long it acts", kFreeDefault},
+      {"event", "target", T::Choice, "platform", "", "platform, beanie",
+       "force: on the platform (drive = free or tethered) or on a beanie's centre of mass"},
+      {"event", "beanie", T::Integer, "1", "", "1 … number of beanies", "force: which beanie (target = beanie)",
+       kFreeLimits},
+      {"event", "fx", T::Number, "0", "N", "", "force: x component, world frame"},
+      {"event", "fy", T::Number, "0", "N", "", "force: y component, world frame"},
+      {"event", "x", T::Number, "0", "m", "", "vortex: position, world (outside the body at t)"},
+      {"event", "y", T::Number, "0", "m", "", ""},
+      {"event", "gamma", T::Number, "vortex: 1; ejection: [ejection] gamma", "m²/s", "",
+       "vortex: circulation Γ (> 0 counter-clockwise); ejection: strength Γ (< 0 ejects |Γ| at α + π)",
+       kFreeDefault},
+      {"event", "alpha", T::Number, "[ejection] alpha", "rad", "", "ejection: angle, body frame", kFreeDefault},
       // [sweep]
       {"sweep", "parameter", T::Text, "(required)", "", "",
        "any scene key: \"platform.omega\", \"beanie.2.phi\"", kFreeDefault},

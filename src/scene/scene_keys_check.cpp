@@ -182,13 +182,15 @@ std::string sceneKeysMarkdown() {
         "outside its limits. Numbers must be finite. Units: kg, m, s, rad; vortex scenes use a\n"
         "fluid of density 1 in two dimensions, so masses are per metre of cylinder. Any key\n"
         "can be set from the command line with `--set section.key=value` (`[[arrays]]` are\n"
-        "numbered from 1: `--set beanie.2.phi=0.5`). How to write a scene: "
+        "numbered from 1: `--set beanie.2.phi=0.5`; `--set 'event+={kind = \"vortex\", t = 1}'`\n"
+        "appends an `[[event]]`). How to write a scene: "
         "[scene-guide.md](scene-guide.md).\n";
   for (const SectionInfo& s : sceneSections()) {
     md << "\n## `" << s.heading << "`\n\n" << s.meaning
-       << (s.systems == "all" ? std::string(" All scenes.")
-                              : " " + std::string(s.systems == "beanie" ? "Beanie" : "Vortex") +
-                                    " scenes.")
+       << (s.systems == "all"      ? " All scenes."
+           : s.systems == "beanie" ? " Beanie scenes."
+           : s.systems == "vortex" ? " Vortex scenes."
+                                   : " Beanie and vortex scenes.")
        << "\n\n| key | type | default | unit | limits | meaning |\n"
           "| --- | --- | --- | --- | --- | --- |\n";
     for (const KeyInfo& k : sceneKeys()) {

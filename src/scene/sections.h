@@ -14,6 +14,7 @@ const SystemSections& system(const SceneSpec& spec);
 void readBeanieSystem(Section& top, SceneSpec& spec);
 void readVortexSystem(Section& top, SceneSpec& spec);
 void readSimulate(Section& top, SceneSpec& spec);
+void readEvents(Section& top, SceneSpec& spec);  // after readSimulate (times are checked)
 void readRender(Section& top, SceneSpec& spec);
 void readView(Section& top, SceneSpec& spec);
 void readSweep(Section& top, SceneSpec& spec);

@@ -16,6 +16,7 @@ std::deque<SystemSections> builtIn() {
   beanie.layers = {"platform", "trail", "ghosts", "beanie", "overlay"};
   beanie.frames = {"world", "platform"};
   beanie.sweep_metrics = true;
+  beanie.event_kinds = {"force"};
   beanie.read = [](Section& top, SceneSpec& spec) {
     spec.model = sim::BeanieSystemSpec{};
     readBeanieSystem(top, spec);
@@ -25,6 +26,7 @@ std::deque<SystemSections> builtIn() {
   vortex.layers = {"flow", "streamlines", "trails", "vortices", "body", "path", "colorbar", "overlay"};
   vortex.frames = {"world", "body"};
   vortex.default_panel = "snapshot";
+  vortex.event_kinds = {"vortex", "ejection"};
   vortex.read = [](Section& top, SceneSpec& spec) {
     spec.model = sim::VortexSystemSpec{};
     readVortexSystem(top, spec);

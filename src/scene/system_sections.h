@@ -20,6 +20,8 @@ struct SystemSections {
   std::vector<std::string> frames = {"world"};  // the [view] frames its views implement
   std::string default_panel = "timeseries";  // a [[figure.panel]]'s kind when none is given
   bool sweep_metrics = false;             // [sweep] metrics are defined for it
+  // the [[event]] kinds it takes ("force"; "vortex", "ejection"); none: [[event]] is refused
+  std::vector<std::string> event_kinds;
   // reads the system's own sections from the top table into spec.model (throws SceneError)
   std::function<void(Section& top, SceneSpec& spec)> read;
   // the keys of its own sections, checked against `read` as the key table's are

@@ -60,6 +60,8 @@ std::string Section::where(const std::string& key) const {
   // a value from --set is located at the option, anything else in the file
   const std::string dotted = dotted_.empty() ? key : dotted_ + "." + key;
   if (auto it = src_->overridden.find(dotted); it != src_->overridden.end()) return it->second;
+  // a whole table from --set (name+={...}) is located at that option
+  if (auto it = src_->overridden.find(dotted_); !dotted_.empty() && it != src_->overridden.end()) return it->second;
   if (table_) {
     for (auto&& [k, v] : *table_) {
       if (k.str() == key && k.source().begin.line) return position(src_->path, k.source());

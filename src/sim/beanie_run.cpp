@@ -1,4 +1,7 @@
-// BeanieRun: a beanie system driven by the Dormand–Prince integrator.
+// BeanieRun: a beanie system driven by the Dormand–Prince integrator, piecewise between the
+// times where an external force switches on or off.
+#include <algorithm>
+#include <limits>
 #include <utility>
 
 #include "sim/beanie_system.h"
@@ -11,6 +14,11 @@ BeanieRun::BeanieRun(BeanieSystemSpec spec, IntegratorOptions options)
             system_.rhs(t, y, dydt);
           },
           options) {
+  // the force switches, each a stop of the integrator
+  for (const ForceEvent& f : system_.spec().forces)
+    for (double b : {f.t, f.t + f.duration}) boundaries_.push_back(b);
+  std::sort(boundaries_.begin(), boundaries_.end());
+  boundaries_.erase(std::unique(boundaries_.begin(), boundaries_.end()), boundaries_.end());
   y_ = system_.initialState();
   // a non-finite first derivative (e.g. a NaN parameter) would give the integrator a NaN
   // initial step; report it here instead of stepping
@@ -26,9 +34,29 @@ BeanieRun::BeanieRun(BeanieSystemSpec spec, IntegratorOptions options)
   dp_.reset(0.0, y_);
 }
 
+bool BeanieRun::crossBoundaries(double t) {
+  // the piece ends exactly at the switch; the new load holds from there (the state is
+  // continuous, its acceleration jumps), and the integrator restarts on it
+  while (next_boundary_ < boundaries_.size() && boundaries_[next_boundary_] <= t) {
+    const double b = boundaries_[next_boundary_++];
+    if (b > t_) {
+      if (!dp_.advanceTo(b, y_, true)) return false;
+      t_ = b;
+    }
+    system_.setExternalLoad(system_.externalLoad(b));
+    dp_.reset(t_, y_);
+    if (!dp_.status().ok) return false;
+  }
+  return true;
+}
+
 bool BeanieRun::advanceTo(double t) {
   if (!status().ok) return false;
-  if (!dp_.advanceTo(t, y_)) return false;
+  if (!crossBoundaries(t)) return false;
+  // a sample before the next switch: no step goes past it (dense output on its side)
+  const double barrier = next_boundary_ < boundaries_.size() ? boundaries_[next_boundary_]
+                                                             : std::numeric_limits<double>::infinity();
+  if (!dp_.advanceTo(t, y_, false, barrier)) return false;
   t_ = t;
   return true;
 }

@@ -120,10 +120,12 @@ void BeanieSystem::kkt(double t, const Eigen::VectorXd& y) const {
     f_[p + 1] = -pl.K * q[p + 1] - pl.c * qd[p + 1];
   }
 
-  // unconstrained accelerations u = M⁻¹ f (f is non-zero only at φ_i and the platform)
+  // unconstrained accelerations u = M⁻¹ f (f is non-zero only at φ_i and the platform, unless
+  // an external force acts)
   u_.setZero();
   for (int i = 0; i < n_beanies_; ++i) u_ += f_[coord(i, 3)] * mass_inv_.col(coord(i, 3));
   u_ += f_[p] * mass_inv_.col(p) + f_[p + 1] * mass_inv_.col(p + 1);
+  if (load_.size() == n_q_) u_.noalias() += mass_inv_ * load_;
 
   // M⁻¹E column by column from the sparse force columns
   for (int c = 0; c < n_c_; ++c) {
@@ -150,6 +152,28 @@ void BeanieSystem::kkt(double t, const Eigen::VectorXd& y) const {
   nu_.noalias() = lu_.solve(rc_);
   qdd_ = u_;
   qdd_.noalias() += minv_e_ * nu_;
+}
+
+Eigen::VectorXd BeanieSystem::externalLoad(double t) const {
+  // a force F at a beanie's centre of mass (world r_p + r_i) does virtual work F·(δr_p + δr_i):
+  // F on (x_i, y_i) and on (x_p, y_p); on the platform, F on (x_p, y_p) alone
+  Eigen::VectorXd load = Eigen::VectorXd::Zero(n_q_);
+  const int p = platformIndex();
+  for (const ForceEvent& f : spec_.forces) {
+    if (!(f.t <= t && t < f.t + f.duration)) continue;
+    load[p] += f.fx;
+    load[p + 1] += f.fy;
+    if (f.beanie >= 0) {
+      load[coord(f.beanie, 0)] += f.fx;
+      load[coord(f.beanie, 1)] += f.fy;
+    }
+  }
+  return load;
+}
+
+void BeanieSystem::setExternalLoad(const Eigen::VectorXd& load) {
+  if (load.isZero(0)) load_.resize(0);  // none: the unforced arithmetic exactly
+  else load_ = load;
 }
 
 void BeanieSystem::rhs(double t, const Eigen::VectorXd& y, Eigen::VectorXd& dydt) const {

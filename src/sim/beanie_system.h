@@ -56,10 +56,20 @@ struct PlatformParams {
                                             // (free and tethered only)
 };
 
+// A constant force over [t, t + duration) on the platform or on a beanie's centre of mass,
+// world frame (a timed event of the scene; a spring pull is a sequence of them). The run stops
+// the integrator at both ends, so the force switches exactly there (docs/model/beanie.md).
+struct ForceEvent {
+  int beanie = -1;              // 0-based beanie, or -1: the platform
+  double t = 0, duration = 0;   // s
+  double fx = 0, fy = 0;        // N, world
+};
+
 struct BeanieSystemSpec {
   PlatformParams platform;
   std::vector<BeanieParams> beanies;
   std::vector<BeanieStart> starts;  // same length as beanies
+  std::vector<ForceEvent> forces;   // timed external forces, any order
 };
 
 struct BeanieDiagnostics {
@@ -99,6 +109,11 @@ class BeanieSystem {
   Eigen::VectorXd initialState() const;
 
   void rhs(double t, const Eigen::VectorXd& y, Eigen::VectorXd& dydt) const;
+  // The generalised forces of the external forces acting during the piece of the run that
+  // starts at t (ForceEvents with t_start <= t < t_start + duration), and setting them as the
+  // ones rhs() adds until the next call (BeanieRun switches them at the pieces' ends).
+  Eigen::VectorXd externalLoad(double t) const;
+  void setExternalLoad(const Eigen::VectorXd& load);
   KktSolution solve(double t, const Eigen::VectorXd& y) const;  // the KKT solve alone
 
   BeaniePose beanie(const Eigen::VectorXd& y, int i) const;
@@ -132,6 +147,7 @@ class BeanieSystem {
   mutable Eigen::VectorXd f_, u_, b_, rc_, nu_, qdd_;
   mutable Eigen::MatrixXd minv_e_, schur_;
   mutable Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+  Eigen::VectorXd load_;          // external generalised forces of the current piece (or empty)
 };
 
 // A simulation in progress: system + integrator, sampled at exact times (dense output).
@@ -151,7 +167,11 @@ class BeanieRun {
   long rhsEvaluations() const { return dp_.rhsEvaluations(); }
 
  private:
+  bool crossBoundaries(double t);  // every force switch up to t: hard stop, new load, restart
+
   BeanieSystem system_;
+  std::vector<double> boundaries_;  // the force switches, ascending, unique
+  size_t next_boundary_ = 0;
   DormandPrince dp_;
   IntegratorStatus start_status_;  // set when the start itself is bad
   double t_ = 0;

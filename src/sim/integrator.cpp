@@ -183,18 +183,20 @@ void DormandPrince::evalDense(double t, Eigen::VectorXd& out) const {
   out = r1_ + th * (r2_ + th1 * (r3_ + th * (r4_ + th1 * r5_)));
 }
 
-bool DormandPrince::advanceTo(double t_target, Eigen::VectorXd& y_out, bool hard_stop) {
+bool DormandPrince::advanceTo(double t_target, Eigen::VectorXd& y_out, bool hard_stop, double barrier) {
   if (!status_.ok) return false;
   // step until the last step covers the target, stopping between steps on a signal (stop.h)
   throwIfStopRequested();
+  const double stop_at = hard_stop ? t_target : barrier;
+  const bool stops = hard_stop || std::isfinite(barrier);
   while (t_ < t_target) {
     throwIfStopRequested();
-    const double remaining = t_target - t_;
-    const double limit = hard_stop ? remaining : std::numeric_limits<double>::infinity();
-    // avoid a sliver of a step just before a hard stop
-    if (hard_stop && h_ < remaining && h_ > 0.5 * remaining) h_ = 0.5 * remaining + 1e-300;
+    const double remaining = stop_at - t_;
+    const double limit = stops ? remaining : std::numeric_limits<double>::infinity();
+    // avoid a sliver of a step just before a hard stop (or the barrier)
+    if (stops && h_ < remaining && h_ > 0.5 * remaining) h_ = 0.5 * remaining + 1e-300;
     if (!step(limit)) return false;
-    if (hard_stop && t_target - t_ <= 1e-13 * std::max(1.0, std::abs(t_target))) t_ = t_target;
+    if (stops && stop_at - t_ <= 1e-13 * std::max(1.0, std::abs(stop_at))) t_ = stop_at;
   }
   if (t_target == t_ || !has_step_) {
     y_out = y_;

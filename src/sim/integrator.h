@@ -40,8 +40,12 @@ class DormandPrince {
 
   // Advances to t_target (>= the last target) and writes y(t_target) into y_out. With
   // hard_stop the integrator never steps past t_target (use it before a discontinuity) and
-  // y_out is the step's end state exactly. Returns false when the run has failed (see status()).
-  bool advanceTo(double t_target, Eigen::VectorXd& y_out, bool hard_stop = false);
+  // y_out is the step's end state exactly. A finite `barrier` (>= t_target) is a time no step
+  // goes past either, without a stop at t_target: sampling before a discontinuity of the
+  // right-hand side at `barrier` keeps every step on its side. Returns false when the run has
+  // failed (see status()).
+  bool advanceTo(double t_target, Eigen::VectorXd& y_out, bool hard_stop = false,
+                 double barrier = std::numeric_limits<double>::infinity());
 
   double time() const { return t_; }                   // end of the last accepted step
   const Eigen::VectorXd& state() const { return y_; }  // state at time()

@@ -73,4 +73,19 @@ VortexState ejectPair(const VortexState& before, double gamma, double alpha, dou
                      std::move(kappa));
 }
 
+VortexState dropVortex(const VortexState& before, double x, double y, double gamma) {
+  std::vector<double> xs = before.x(), ys = before.y(), kappa = before.kappa();
+  xs.push_back(x);
+  ys.push_back(y);
+  kappa.push_back(gamma);
+  CylinderParams body;
+  body.R = before.radius();
+  body.m = before.mass();
+  body.spin = before.spin();
+  // U = (L − P_v)/c continuous: L + the new vortex's share of P_v
+  const VortexState same_l(body, before.centre(), before.heading(), before.impulse(), xs, ys, kappa);
+  const std::complex<double> L = before.impulse() + same_l.vortexImpulse() - before.vortexImpulse();
+  return VortexState(body, before.centre(), before.heading(), L, std::move(xs), std::move(ys), std::move(kappa));
+}
+
 }  // namespace ambient::sim

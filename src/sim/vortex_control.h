@@ -30,4 +30,8 @@ EjectionCommand ejectionCommand(const EjectionSpec& spec, int index, const Vorte
 VortexState ejectPair(const VortexState& before, double gamma, double alpha, double delta_alpha,
                       double d);
 
+// A vortex Γ put in at world point z = x + i y: U is kept, so L gains the vortex's impulse
+// −iΓ(z − R²/conj(z − z_c)) (the Kelvin impulse of a vortex and its image).
+VortexState dropVortex(const VortexState& before, double x, double y, double gamma);
+
 }  // namespace ambient::sim

@@ -47,11 +47,18 @@ VortexState initialState(const VortexSystemSpec& spec) {
 
 }  // namespace
 
+// one jump of the state: a controller's ejection, a manual one, or a vortex put in
+struct Jump {
+  enum Kind { Controller, Manual, Drop } kind;
+  int index;  // the controller's ejection number, or the event's in its list
+};
+
 struct VortexRun::Impl {
   VortexSystemSpec spec;
   CylinderParams body;              // radius, mass, spin of the state (positions live in y)
-  std::vector<double> times;        // ejection times, ascending
-  int next = 0;                     // first ejection not yet applied
+  std::vector<double> times;        // jump times, ascending
+  std::vector<Jump> jumps;          // what happens at each
+  int next = 0;                     // first jump not yet applied
   // constants of the current piece, read by the right-hand side
   std::complex<double> L;
   double c = 1;                     // m + πR²
@@ -140,8 +147,25 @@ struct VortexRun::Impl {
   }
 
   bool integrate(double target, bool hard_stop);
-  bool eject();
+  bool jump();
+  void scheduleJumps();
 };
+
+void VortexRun::Impl::scheduleJumps() {
+  // the controller's ejections, then the events, each in time order (a stable sort keeps the
+  // controller's first at equal times, and the events in the order the scene gives them)
+  std::vector<std::pair<double, Jump>> all;
+  const std::vector<double> controller = ejectionTimes(spec.ejection);
+  for (size_t i = 0; i < controller.size(); ++i) all.push_back({controller[i], {Jump::Controller, int(i)}});
+  for (size_t i = 0; i < spec.manual_ejections.size(); ++i)
+    all.push_back({spec.manual_ejections[i].t, {Jump::Manual, int(i)}});
+  for (size_t i = 0; i < spec.drops.size(); ++i) all.push_back({spec.drops[i].t, {Jump::Drop, int(i)}});
+  std::stable_sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [t, j] : all) {
+    times.push_back(t);
+    jumps.push_back(j);
+  }
+}
 
 bool VortexRun::Impl::integrate(double target, bool hard_stop) {
   bad = -1;
@@ -173,12 +197,20 @@ bool VortexRun::Impl::integrate(double target, bool hard_stop) {
   return checkOutside(state);
 }
 
-bool VortexRun::Impl::eject() {
-  // command from the state just before, jump (L kept), restart the integrator on the new state
-  const EjectionCommand cmd = ejectionCommand(spec.ejection, next, state);
-  records.push_back({t, cmd.gamma, cmd.alpha});
-  ++next;
-  adopt(ejectPair(state, cmd.gamma, cmd.alpha, spec.ejection.delta_alpha, spec.ejection.d));
+bool VortexRun::Impl::jump() {
+  // an ejection (L kept) commanded from the state just before, or a vortex put in (U kept);
+  // then the integrator restarts on the new state
+  const Jump j = jumps[next++];
+  if (j.kind == Jump::Drop) {
+    const VortexDrop& d = spec.drops[j.index];
+    adopt(dropVortex(state, d.x, d.y, d.gamma));
+  } else {
+    EjectionCommand cmd;
+    if (j.kind == Jump::Controller) cmd = ejectionCommand(spec.ejection, j.index, state);
+    else cmd = {spec.manual_ejections[j.index].gamma, spec.manual_ejections[j.index].alpha};
+    records.push_back({t, cmd.gamma, cmd.alpha});
+    adopt(ejectPair(state, cmd.gamma, cmd.alpha, spec.ejection.delta_alpha, spec.ejection.d));
+  }
   if (!checkOutside(state)) return false;
   dp.reset(t, y);
   if (!dp.status().ok) {
@@ -194,7 +226,7 @@ VortexRun::VortexRun(VortexSystemSpec spec, IntegratorOptions options)
   // a stable time order for scheduled ejections
   std::stable_sort(m.spec.ejection.schedule.begin(), m.spec.ejection.schedule.end(),
                    [](const ScheduledEjection& a, const ScheduledEjection& b) { return a.t < b.t; });
-  m.times = ejectionTimes(m.spec.ejection);
+  m.scheduleJumps();
   m.body.R = m.spec.body.R;
   m.body.m = m.spec.body.m;
   m.body.spin = m.spec.body.spin;
@@ -210,10 +242,10 @@ bool VortexRun::advanceTo(double t) {
   Impl& m = *impl_;
   if (!m.status.ok) return false;
   assert(t >= m.t);
-  // every ejection up to t: hard stop on it, jump, restart (one before the start applies at once)
+  // every jump up to t: hard stop on it, jump, restart (one before the start applies at once)
   while (m.next < static_cast<int>(m.times.size()) && m.times[m.next] <= t) {
     if (m.times[m.next] > m.t && !m.integrate(m.times[m.next], true)) return false;
-    if (!m.eject()) return false;
+    if (!m.jump()) return false;
   }
   if (t > m.t && !m.integrate(t, false)) return false;
   return true;

@@ -7,7 +7,8 @@
 // linear impulse L = c U + P_v is constant between ejections and kept outside the ODE state; the
 // body velocity is algebraic, U = (L − P_v)/c with c = m + πR². The body feels no torque, so its
 // spin θ̇_c never changes. Vortices are numbered 1-based in messages: the initial vortices first,
-// then the neighbour pair (+κ, −κ), then two per ejection (+Γ, −Γ) in time order.
+// then the neighbour pair (+κ, −κ), then two per ejection (+Γ, −Γ) and one per dropped vortex,
+// in time order.
 #include <complex>
 #include <memory>
 #include <vector>
@@ -61,11 +62,23 @@ struct NeighbourSpec {
   bool start_free_space = true; // L = pair's free-space impulse (default) or body exactly at rest
 };
 
+// A point vortex put into the fluid at time t (a timed event of the scene): the body's velocity
+// is continuous, so the impulse L jumps by the vortex's share −iΓ(ζ − R²/conj(ζ − z_c)).
+struct VortexDrop {
+  double t = 0;            // s
+  double x = 0, y = 0;     // world position, outside the body at t
+  double gamma = 0;        // circulation Γ, counter-clockwise > 0
+};
+
 struct VortexSystemSpec {
   CylinderParams body;
   std::vector<PointVortex> vortices;  // initial vortices, world
   EjectionSpec ejection;
   NeighbourSpec neighbour;
+  // timed events besides the controller's: vortices put in, and ejections with a given (Γ, α)
+  // (the same jump as the controller's, with the ejection's δα and d), any order
+  std::vector<VortexDrop> drops;
+  std::vector<ScheduledEjection> manual_ejections;
 };
 
 struct EjectionRecord {
@@ -157,7 +170,7 @@ class VortexRun {
   const std::vector<EjectionRecord>& ejections() const;   // applied so far
   long rhsEvaluations() const;
   const VortexSystemSpec& spec() const;
-  // Time of the next ejection not yet applied (inf if none).
+  // Time of the next jump not yet applied: an ejection or a vortex put in (inf if none).
   double nextEjectionTime() const;
 
  private:

@@ -13,3 +13,4 @@ endfunction()
 
 ambient_fuzz(scene scene_fuzz.cpp ambient_scene)
 ambient_fuzz(png png_fuzz.cpp ambient_image)
+ambient_fuzz(scene_events scene_events_fuzz.cpp ambient_scene ambient_sim)

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "fuzz/png_input.h"
+#include "fuzz/scene_events_input.h"
 #include "fuzz/scene_input.h"
 
 namespace fs = std::filesystem;
@@ -43,6 +44,24 @@ TEST(FuzzRegressions, SceneInputsLoadOrFailCleanly) {
   ASSERT_GE(files.size(), 3u) << "the committed scene seeds are missing";
   for (const fs::path& f : files)
     EXPECT_NO_THROW(ambient::fuzz::loadSceneInput(bytesOf(f))) << f;
+}
+
+TEST(FuzzRegressions, SceneEventInputsRunOrFailCleanly) {
+  const std::vector<fs::path> files = inputsOf("scene_events");
+  ASSERT_GE(files.size(), 3u) << "the committed scene_events seeds are missing";
+  for (const fs::path& f : files) EXPECT_NO_THROW(ambient::fuzz::runSceneEvents(bytesOf(f))) << f;
+}
+
+// the event seeds load with their events (an appended one included) and run to the end
+TEST(FuzzRegressions, SceneEventSeedsHoldTheirEvents) {
+  const ambient::fuzz::SceneInput in =
+      ambient::fuzz::splitSceneInput(bytesOf(kFuzz / "corpus" / "scene_events" / "beanie_forces.toml"));
+  const auto spec = ambient::scene::SceneDocument::fromText("seed.toml", in.toml).spec(in.overrides);
+  ASSERT_EQ(spec.beanie().forces.size(), 3u);
+  EXPECT_EQ(spec.beanie().forces[0].fx, 0.5);
+  EXPECT_EQ(spec.beanie().forces[2].beanie, 1);
+  ambient::sim::BeanieRun run(spec.beanie(), spec.simulate.integrator());
+  EXPECT_TRUE(run.advanceTo(spec.simulate.t_end)) << run.status().message;
 }
 
 TEST(FuzzRegressions, PngInputsDecodeOrFailCleanly) {
