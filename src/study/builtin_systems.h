@@ -22,6 +22,8 @@ std::unique_ptr<SamplePictures> makeVortexPictures(const scene::SceneSpec& spec,
 void beanieParameters(const scene::SceneSpec& spec, std::vector<Parameter>& out);
 void vortexParameters(const scene::SceneSpec& spec, std::vector<Parameter>& out);
 std::vector<Choice> beanieChoices(const scene::SceneSpec& spec);
+Perturbing beaniePerturbing();
+Perturbing vortexPerturbing();
 PanelPlot beaniePathsPanel(const PanelContext& ctx, const std::vector<PanelRun>& runs);
 PanelPlot vortexPathsPanel(const PanelContext& ctx, const std::vector<PanelRun>& runs);
 PanelPlot vortexSnapshotPanel(const PanelContext& ctx);

@@ -26,6 +26,7 @@ std::deque<SystemEntry> builtIn() {
   beanie.parameters = beanieParameters;
   beanie.choices = beanieChoices;
   beanie.plot_column = "xi1";  // the first beanie's forward speed
+  beanie.perturb = beaniePerturbing();
   beanie.paths_panel = beaniePathsPanel;
   beanie.metric_columns = beanieMetricColumns;
   beanie.metric = evaluateBeanieMetric;
@@ -37,6 +38,7 @@ std::deque<SystemEntry> builtIn() {
   vortex.pictures = makeVortexPictures;
   vortex.parameters = vortexParameters;
   vortex.plot_column = "u";  // the body's speed
+  vortex.perturb = vortexPerturbing();
   vortex.paths_panel = vortexPathsPanel;
   vortex.snapshot_panel = vortexSnapshotPanel;
   return {beanie, vortex};

@@ -13,6 +13,7 @@
 #include "scene/system_sections.h"
 #include "study/animation.h"
 #include "study/parameters.h"
+#include "study/perturb.h"
 #include "study/run_sampler.h"
 #include "study/stepped_run.h"
 #include "study/timeline.h"
@@ -48,6 +49,8 @@ struct SystemEntry {
   std::function<void(const scene::SceneSpec&, std::vector<Parameter>&)> parameters;
   std::function<std::vector<Choice>(const scene::SceneSpec&)> choices;
   std::string plot_column;
+  // how a front-end's pointer perturbs it as [[event]]s (perturb.h)
+  Perturbing perturb;
   // optional (empty: the panel kind or the metric is refused for this system)
   std::function<PanelPlot(const PanelContext&, const std::vector<PanelRun>&)> paths_panel;
   std::function<PanelPlot(const PanelContext&)> snapshot_panel;

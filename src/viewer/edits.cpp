@@ -2,7 +2,8 @@
 #include "viewer/edits.h"
 
 #include <algorithm>
-#include <charconv>
+
+#include "study/perturb.h"
 
 namespace ambient::viewer {
 
@@ -10,6 +11,7 @@ Edits::Edits(const std::vector<std::string>& initial) {
   for (const std::string& o : initial) {
     const size_t eq = o.find('=');
     if (eq == std::string::npos) items_.push_back({o, ""});  // the validator names it
+    else if (eq > 0 && o[eq - 1] == '+') items_.push_back({o.substr(0, eq), o.substr(eq + 1)});  // name+={...}
     else set(o.substr(0, eq), o.substr(eq + 1));
   }
 }
@@ -21,6 +23,15 @@ void Edits::set(const std::string& key, const std::string& value) {
       return;
     }
   items_.push_back({key, value});
+}
+
+void Edits::append(const std::string& list, const std::string& table) { items_.push_back({list + "+", table}); }
+
+std::vector<std::string> Edits::appended(const std::string& list) const {
+  std::vector<std::string> out;
+  for (const auto& [k, v] : items_)
+    if (k == list + "+") out.push_back(v);
+  return out;
 }
 
 void Edits::erase(const std::string& key) {
@@ -58,14 +69,6 @@ bool Edits::affectsSimulation(const std::string& key) {
   return true;
 }
 
-std::string formatNumber(double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  std::string s(buf, r.ptr);
-  // TOML wants a float to look like one ("2" would be read as an integer, which is fine for
-  // every number key, but keep floats floats)
-  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
-  return s;
-}
+std::string formatNumber(double v) { return study::tomlNumber(v); }
 
 }  // namespace ambient::viewer

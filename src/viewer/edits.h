@@ -17,6 +17,10 @@ class Edits {
   std::vector<std::string> with(const std::string& key, const std::string& value) const;
   std::vector<std::string> without(const std::string& key) const;
   void set(const std::string& key, const std::string& value);
+  // Appends a table to the top-level list `list` ("event": `--set event+={...}`); each stays,
+  // in order, after the keyed edits it follows. erase(list + "+") drops them all.
+  void append(const std::string& list, const std::string& table);
+  std::vector<std::string> appended(const std::string& list) const;
   void erase(const std::string& key);
   std::vector<std::string> overrides() const;
   bool has(const std::string& key) const;

@@ -10,7 +10,7 @@ namespace ambient::viewer {
 // the keys the session and its text fields use
 enum class Key {
   Space, Enter, Escape, Tab, Backspace, Delete, Insert, Home, End, PageUp, PageDown,
-  Left, Right, Up, Down, A, C, F, H, L, R, V, X, Y, Z, F1, Count
+  Left, Right, Up, Down, A, C, E, F, H, L, P, R, V, X, Y, Z, F1, Count
 };
 
 struct MouseMove {

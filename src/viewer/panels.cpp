@@ -21,6 +21,10 @@ constexpr Control kControls[] = {
     {"F", "fit the camera to the whole run"},
     {"drag (left button)", "pan the picture"},
     {"wheel", "zoom about the cursor"},
+    {"P", "perturb mode on / off (the Perturb panel)"},
+    {"drag a body (P)", "pull it with a spring (recorded as force events)"},
+    {"click the fluid (P)", "drop a point vortex (recorded as an event)"},
+    {"E", "fire an ejection with the Perturb panel's gamma, alpha"},
     {"Tab", "hide / show all panels"},
     {"H, F1", "this help"},
     {"Esc", "quit"},
@@ -74,6 +78,7 @@ void drawPanels(Session& session) {
   if (shown.scene) drawScenePanel(session);
   if (shown.view) drawViewPanel(session);
   if (shown.diagnostics) drawDiagnosticsPanel(session);
+  drawPerturbPanel(session);
   drawHelpPanel(session);
 }
 

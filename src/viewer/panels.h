@@ -14,6 +14,7 @@ void drawScenePanel(Session& session);
 void drawViewPanel(Session& session);
 void drawDiagnosticsPanel(Session& session);
 void drawHelpPanel(Session& session);
+void drawPerturbPanel(Session& session);  // open in perturb mode (P)
 
 // The keyboard and mouse controls, one per line ("Space  play / pause"), for the Help panel and
 // `ambient view --help`.

@@ -42,6 +42,9 @@ Session::Session(const SessionOptions& o)
   worker_ = std::make_unique<SimWorker>(history_);
   ui_ = std::make_unique<UiContext>(ui_scale_);
   applySpec(spec_, true);
+  const auto ejection = study::ejectionDefaults(spec_);
+  perturb_.gamma = ejection[0];
+  perturb_.alpha = ejection[1];
   playback_->setPlaying(o.playing);
   playback_->seek(o.at);
 }
@@ -124,6 +127,7 @@ void Session::tick(double wall_s) {
   since_file_check_ += wall_s;
   if (since_file_check_ >= 0.5) reloadIfChanged();
   playback_->advance(wall_s, history_.status().samples);
+  if (drag_) perturbTick();
 }
 
 bool Session::reloadIfChanged() {
@@ -185,6 +189,8 @@ void Session::shortcut(Key key) {
     case Key::End: playback_->seek(playback_->timeline().t_end); break;
     case Key::L: playback_->setLoop(!playback_->loop()); break;
     case Key::F: fit(); break;
+    case Key::P: perturb_.on = !perturb_.on; break;
+    case Key::E: fireEjection(); break;
     case Key::H:
     case Key::F1: panels_.help = !panels_.help; break;
     case Key::Tab: panels_.all = !panels_.all; break;
@@ -194,12 +200,17 @@ void Session::shortcut(Key key) {
 }
 
 void Session::mouseOnScene(const InputEvent& event) {
-  // left drag pans, the wheel zooms about the cursor, unless a panel has the mouse
+  // left drag pans (perturbs, in perturb mode), the wheel zooms about the cursor, unless a
+  // panel has the mouse
   if (const auto* m = std::get_if<MouseMove>(&event)) {
     if (dragging_scene_) pan(m->x - mouse_x_, m->y - mouse_y_);
     mouse_x_ = m->x;
     mouse_y_ = m->y;
+    if (drag_)
+      if (const auto p = viewPoint(mouse_x_, mouse_y_)) drag_->x = (*p)[0], drag_->y = (*p)[1];
   } else if (const auto* b = std::get_if<MouseButton>(&event)) {
+    if (b->button == 0 && !b->down && (drag_ || vortex_press_)) perturbRelease();
+    if (b->button == 0 && b->down && !ui_->wantsMouse() && perturb_.on && perturbPress()) return;
     if (b->button == 0) dragging_scene_ = b->down && !ui_->wantsMouse();
   } else if (const auto* w = std::get_if<Wheel>(&event)) {
     if (!ui_->wantsMouse() && w->dy != 0) zoom(mouse_x_, mouse_y_, std::pow(1.15, w->dy));
@@ -331,6 +342,7 @@ const image::Image& Session::render() {
     frame.height = height_;
   }
   addPlot(frame);
+  addPerturbation(frame);
   // the picture, the panels over it in the same framebuffer, then the read back
   renderer_->draw(frame, *target_);
   target_->bind();

@@ -14,10 +14,12 @@
 
 #include "image/image.h"
 #include "scene/load_scene.h"
+#include "study/perturb.h"
 #include "viewer/camera_control.h"
 #include "viewer/edits.h"
 #include "viewer/history.h"
 #include "viewer/input.h"
+#include "viewer/perturb.h"
 #include "viewer/playback.h"
 #include "viewer/sim_worker.h"
 #include "viewer/video_export.h"
@@ -113,6 +115,22 @@ class Session {
   // whether this frame lays the panels out again (the first frame, and the first after a resize)
   bool relayout() const { return relayout_; }
 
+  // --- perturbations, recorded as the scene's [[event]]s (perturb.h, session_perturb.cpp)
+  PerturbSettings& perturbSettings() { return perturb_; }
+  // Records one event (an inline table, study/perturb.h) and simulates again from t = 0;
+  // the validator's message when the scene refuses it (nothing recorded then).
+  std::optional<std::string> recordEvent(const std::string& table);
+  std::optional<std::string> recordEvents(const std::vector<std::string>& tables);
+  std::vector<std::string> recordedEvents() const { return edits_.appended("event"); }
+  void clearEvents();
+  // E: an ejection at the playhead with the settings' (Γ, α), if the scene takes ejections
+  std::optional<std::string> fireEjection();
+  const std::optional<PerturbDrag>& drag() const { return drag_; }
+  // where a point of the view frame is in the last picture, px (tests aim at bodies with it)
+  std::optional<std::array<float, 2>> pixelOf(double x, double y) const;
+  // what a pointer can grab in the sample on screen (study::grabTargets)
+  std::vector<study::GrabTarget> grabTargets() const;
+
   // --- export
   // The picture alone at the scene's [render] size at the playhead: the pixels `ambient render
   // saved.toml --at t` gives for a scene saved now (saveScene). Needs the sample at the playhead.
@@ -133,6 +151,12 @@ class Session {
   void applySpec(scene::SceneSpec spec, bool restart_simulation);
   void shortcut(Key key);
   void mouseOnScene(const InputEvent& event);
+  std::optional<std::array<double, 2>> viewPoint(float x_px, float y_px) const;
+  std::optional<study::RunSample> shownSampleData() const;
+  bool perturbPress();     // true: a perturbation took the press (else it pans)
+  void perturbRelease();
+  void perturbTick();      // records the drag's spring force over the time just played
+  void addPerturbation(viz::Frame& frame) const;  // the drag's spring, drawn
   void ensureRenderer();
   void releaseTarget();
   viz::Frame pictureFrame(Picture& picture, long& shown);
@@ -188,6 +212,9 @@ class Session {
   double since_file_check_ = 0;  // s of wall time
   std::string reload_error_;
   bool dragging_scene_ = false;
+  PerturbSettings perturb_;
+  std::optional<PerturbDrag> drag_;
+  std::optional<std::array<float, 2>> vortex_press_;  // px of a press that may drop a vortex
   bool relayout_ = true;
   float mouse_x_ = 0, mouse_y_ = 0;
   bool quit_ = false;

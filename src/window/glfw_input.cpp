@@ -29,6 +29,8 @@ std::optional<viewer::Key> keyOf(int glfw_key) {
     case GLFW_KEY_DOWN: return Key::Down;
     case GLFW_KEY_A: return Key::A;
     case GLFW_KEY_C: return Key::C;
+    case GLFW_KEY_E: return Key::E;
+    case GLFW_KEY_P: return Key::P;
     case GLFW_KEY_F: return Key::F;
     case GLFW_KEY_H: return Key::H;
     case GLFW_KEY_L: return Key::L;

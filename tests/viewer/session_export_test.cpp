@@ -36,12 +36,27 @@ TEST_F(SessionExport, ASavedSceneRendersTheSessionsPixels) {
   ASSERT_TRUE(s.waitForSimulation(60));
   key(s, Key::Tab);
   frames(s, 2);
+  // a drag perturbation of beanie 1 at t ≈ 1 s, recorded as a force event
+  for (int i = 0; i < 30; ++i) s.playback().step(1);
+  frames(s, 2);
+  key(s, Key::P);
+  std::optional<std::array<float, 2>> beanie;
+  for (const study::GrabTarget& g : s.grabTargets())
+    if (g.label == "beanie 1") beanie = s.pixelOf(g.x, g.y);
+  ASSERT_TRUE(beanie);
+  moveTo(s, (*beanie)[0], (*beanie)[1]);
+  s.handle(MouseButton{0, true});
+  moveTo(s, (*beanie)[0] + 50, (*beanie)[1] - 30);
+  s.handle(MouseButton{0, false});
+  key(s, Key::P);
+  ASSERT_EQ(s.recordedEvents().size(), 1u);
+  ASSERT_TRUE(s.waitForSimulation(60));
   moveTo(s, 200, 100);
   s.handle(MouseButton{0, true});
   moveTo(s, 260, 140);
   s.handle(MouseButton{0, false});
   s.handle(Wheel{0, 1});
-  for (int i = 0; i < 75; ++i) s.playback().step(1);
+  for (int i = 0; i < 45; ++i) s.playback().step(1);
   frames(s, 2);
   const double t = s.playback().time();
   ASSERT_GT(t, 1);
@@ -50,6 +65,7 @@ TEST_F(SessionExport, ASavedSceneRendersTheSessionsPixels) {
   EXPECT_EQ(mine.width, 480);
   EXPECT_EQ(mine.height, 270);
   s.saveScene(file("saved.toml"));
+  ASSERT_EQ(scene::loadScene(file("saved.toml")).beanie().forces.size(), 1u);  // the drag, saved
   ASSERT_EQ(renderAt(file("saved.toml"), t, file("render.png")), 0);
   const image::Image theirs = image::readPng(file("render.png"));
   EXPECT_TRUE(sameImage(mine, theirs)) << differingPixels(mine, theirs) << " pixels differ";
