@@ -4,6 +4,7 @@
 // loaded, and when it loads with events, run through them as `simulate` would, within a budget
 // (few steps, few vortices), so the events' reading and their application in the models are
 // both fed. A clean SceneError or a failed run (status().ok false) is fine; anything else is a bug.
+#include <algorithm>
 #include <string_view>
 
 #include "scene/load_scene.h"
@@ -13,8 +14,10 @@
 
 namespace ambient::fuzz {
 
-// the run's budget: a fuzz input must finish well under the 1 s timeout
-constexpr long kEventRunSteps = 3000;
+// the run's budget: a fuzz input must finish well under the 1 s timeout even instrumented on a
+// busy machine (3000 steps of a long run took 0.7 s: the first 10-minute run's only "timeout"),
+// so a few hundred steps, up to 1 s after the last event
+constexpr long kEventRunSteps = 400;
 constexpr size_t kEventRunVortices = 40;
 
 inline void runSceneEvents(std::string_view bytes) {
@@ -27,7 +30,14 @@ inline void runSceneEvents(std::string_view bytes) {
   }
   sim::IntegratorOptions o = spec.simulate.integrator();
   o.max_steps = kEventRunSteps;
-  const double t_end = spec.simulate.t_end;
+  double t_end = 0;  // the last event's end, + 1 s, within the run
+  if (spec.system == "beanie")
+    for (const sim::ForceEvent& f : spec.beanie().forces) t_end = std::max(t_end, f.t + f.duration);
+  if (spec.system == "vortex") {
+    for (const sim::VortexDrop& d : spec.vortex().drops) t_end = std::max(t_end, d.t);
+    for (const sim::ScheduledEjection& e : spec.vortex().manual_ejections) t_end = std::max(t_end, e.t);
+  }
+  t_end = std::min(spec.simulate.t_end, t_end + 1);
   if (spec.system == "beanie") {
     if (spec.beanie().forces.empty()) return;
     sim::BeanieRun run(spec.beanie(), o);
