@@ -30,6 +30,12 @@ struct Perturbing {
   std::function<std::array<double, 2>(const scene::SceneSpec&)> ejection;  // its Γ (m²/s), α (rad)
 };
 
+// the [[event]] kinds a front-end records, and how it names them to its user
+inline const std::string kPushEvent = "force";      // a force on a body over an interval
+inline const std::string kDropEvent = "vortex";     // a point vortex put into the fluid
+inline const std::string kEjectEvent = "ejection";  // a pair ejected
+inline const std::string kDropName = "point vortex";
+
 // the [[event]] kinds spec's system takes ("force", "vortex", "ejection")
 std::vector<std::string> eventKinds(const scene::SceneSpec& spec);
 bool takesEvent(const scene::SceneSpec& spec, const std::string& kind);
@@ -50,6 +56,7 @@ std::string tomlNumber(double v);
 // back as the same doubles
 std::string forceEvent(const GrabTarget& target, double t, double duration, double fx, double fy);
 std::string vortexEvent(double t, double x, double y, double gamma);
+inline std::string dropEvent(double t, double x, double y, double gamma) { return vortexEvent(t, x, y, gamma); }
 std::string ejectionEvent(double t, double gamma, double alpha);
 
 }  // namespace ambient::study

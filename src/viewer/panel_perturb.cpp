@@ -1,4 +1,4 @@
-// Perturb (perturb mode, P): the drag's spring stiffness, a dropped vortex's strength and sign,
+// Perturb (perturb mode, P): the drag's spring stiffness, a dropped circulation's strength and sign,
 // an ejection's Γ and α, and the events recorded so far (each a [[event]] of the scene).
 #include <string>
 
@@ -25,18 +25,18 @@ void drawPerturbPanel(Session& session) {
   placeWindow(session, 320 * s, 10 * s, 280 * s, 210 * s);
   if (ImGui::Begin("Perturb", &p.on)) {
     const scene::SceneSpec& spec = session.spec();
-    if (study::takesEvent(spec, "force")) {
+    if (study::takesEvent(spec, study::kPushEvent)) {
       ImGui::TextUnformatted("drag a body: a spring pulls it");
       number(session, "stiffness N/m", "perturb.stiffness", p.stiffness, 0.01, 1e4, 0.05f);
     }
-    if (study::takesEvent(spec, "vortex")) {
-      ImGui::TextUnformatted("click the fluid: a point vortex");
+    if (study::takesEvent(spec, study::kDropEvent)) {
+      ImGui::Text("click the fluid: a %s", study::kDropName.c_str());
       number(session, "strength m^2/s", "perturb.strength", p.strength, 0.001, 100, 0.01f);
       ImGui::SameLine();
       if (ImGui::Button(p.sign > 0 ? "+ ccw" : "- cw")) p.sign = -p.sign;
       noteItem(session, "perturb.sign");
     }
-    if (study::takesEvent(spec, "ejection")) {
+    if (study::takesEvent(spec, study::kEjectEvent)) {
       number(session, "gamma m^2/s", "perturb.gamma", p.gamma, -100, 100, 0.01f);
       number(session, "alpha rad", "perturb.alpha", p.alpha, -7, 7, 0.01f);
       if (ImGui::Button("eject now (E)")) session.fireEjection();

@@ -23,7 +23,7 @@ constexpr Control kControls[] = {
     {"wheel", "zoom about the cursor"},
     {"P", "perturb mode on / off"},
     {"drag a body (P)", "pull it with a spring"},
-    {"click the fluid (P)", "drop a point vortex"},
+    {"click the fluid (P)", "drop a point circulation"},
     {"E", "eject a pair (Perturb's gamma, alpha)"},
     {"Tab", "hide / show all panels"},
     {"H, F1", "this help"},

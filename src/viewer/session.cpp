@@ -209,7 +209,7 @@ void Session::mouseOnScene(const InputEvent& event) {
     if (drag_)
       if (const auto p = viewPoint(mouse_x_, mouse_y_)) drag_->x = (*p)[0], drag_->y = (*p)[1];
   } else if (const auto* b = std::get_if<MouseButton>(&event)) {
-    if (b->button == 0 && !b->down && (drag_ || vortex_press_)) perturbRelease();
+    if (b->button == 0 && !b->down && (drag_ || fluid_press_)) perturbRelease();
     if (b->button == 0 && b->down && !ui_->wantsMouse() && perturb_.on && perturbPress()) return;
     if (b->button == 0) dragging_scene_ = b->down && !ui_->wantsMouse();
   } else if (const auto* w = std::get_if<Wheel>(&event)) {

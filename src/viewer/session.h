@@ -214,7 +214,7 @@ class Session {
   bool dragging_scene_ = false;
   PerturbSettings perturb_;
   std::optional<PerturbDrag> drag_;
-  std::optional<std::array<float, 2>> vortex_press_;  // px of a press that may drop a vortex
+  std::optional<std::array<float, 2>> fluid_press_;  // px of a press that may drop a point circulation
   bool relayout_ = true;
   float mouse_x_ = 0, mouse_y_ = 0;
   bool quit_ = false;

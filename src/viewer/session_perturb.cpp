@@ -74,7 +74,7 @@ void Session::clearEvents() {
 }
 
 std::optional<std::string> Session::fireEjection() {
-  if (!study::takesEvent(spec_, "ejection")) {
+  if (!study::takesEvent(spec_, study::kEjectEvent)) {
     message_ = "this scene takes no ejections";
     return message_;
   }
@@ -84,19 +84,19 @@ std::optional<std::string> Session::fireEjection() {
 }
 
 bool Session::perturbPress() {
-  // a body under the pointer takes a spring; else the fluid takes a vortex (on release)
+  // a body under the pointer takes a spring; else the fluid takes a point circulation (on release)
   const auto p = viewPoint(mouse_x_, mouse_y_);
   const auto s = shownSampleData();
   if (!p || !s) return false;
-  if (study::takesEvent(spec_, "force")) {
+  if (study::takesEvent(spec_, study::kPushEvent)) {
     const std::vector<study::GrabTarget> targets = study::grabTargets(spec_, *s);
     if (const study::GrabTarget* g = study::grabbed(targets, (*p)[0], (*p)[1])) {
       drag_ = PerturbDrag{g->label, g->keys, (*p)[0], (*p)[1], g->x, g->y, playback_->time(), {}};
       return true;
     }
   }
-  if (study::takesEvent(spec_, "vortex")) {
-    vortex_press_ = std::array<float, 2>{mouse_x_, mouse_y_};
+  if (study::takesEvent(spec_, study::kDropEvent)) {
+    fluid_press_ = std::array<float, 2>{mouse_x_, mouse_y_};
     return true;
   }
   return false;
@@ -116,17 +116,17 @@ void Session::perturbTick() {
 }
 
 void Session::perturbRelease() {
-  if (vortex_press_) {
-    // a click (not a drag) in the fluid: a vortex there, now
-    const std::array<float, 2> press = *vortex_press_;
-    vortex_press_.reset();
+  if (fluid_press_) {
+    // a click (not a drag) in the fluid: a point circulation there, now
+    const std::array<float, 2> press = *fluid_press_;
+    fluid_press_.reset();
     const auto p = viewPoint(mouse_x_, mouse_y_);
     const auto s = shownSampleData();
     if (!p || !s || std::hypot(mouse_x_ - press[0], mouse_y_ - press[1]) > 4) return;
     const auto w = study::viewToWorld(spec_, *s, (*p)[0], (*p)[1]);
     const double t = playback_->time();
-    if (!recordEvent(study::vortexEvent(t, w[0], w[1], perturb_.sign * perturb_.strength)))
-      message_ = "vortex recorded at t = " + formatNumber(t) + " s";
+    if (!recordEvent(study::dropEvent(t, w[0], w[1], perturb_.sign * perturb_.strength)))
+      message_ = study::kDropName + " recorded at t = " + formatNumber(t) + " s";
     return;
   }
   // the drag's intervals, or one frame interval at the pull of the moment when nothing played
