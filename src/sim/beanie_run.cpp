@@ -14,11 +14,7 @@ BeanieRun::BeanieRun(BeanieSystemSpec spec, IntegratorOptions options)
             system_.rhs(t, y, dydt);
           },
           options) {
-  // the force switches, each a stop of the integrator
-  for (const ForceEvent& f : system_.spec().forces)
-    for (double b : {f.t, f.t + f.duration}) boundaries_.push_back(b);
-  std::sort(boundaries_.begin(), boundaries_.end());
-  boundaries_.erase(std::unique(boundaries_.begin(), boundaries_.end()), boundaries_.end());
+  scheduleForces();
   y_ = system_.initialState();
   // a non-finite first derivative (e.g. a NaN parameter) would give the integrator a NaN
   // initial step; report it here instead of stepping
@@ -32,6 +28,21 @@ BeanieRun::BeanieRun(BeanieSystemSpec spec, IntegratorOptions options)
     return;
   }
   dp_.reset(0.0, y_);
+}
+
+void BeanieRun::scheduleForces() {
+  // the force switches, each a stop of the integrator; those up to time() count as crossed,
+  // and the load at time() holds until the next (at t = 0 none is crossed yet)
+  boundaries_.clear();
+  for (const ForceEvent& f : system_.spec().forces)
+    for (double b : {f.t, f.t + f.duration}) boundaries_.push_back(b);
+  std::sort(boundaries_.begin(), boundaries_.end());
+  boundaries_.erase(std::unique(boundaries_.begin(), boundaries_.end()), boundaries_.end());
+  next_boundary_ = 0;
+  if (t_ > 0) {
+    next_boundary_ = std::upper_bound(boundaries_.begin(), boundaries_.end(), t_) - boundaries_.begin();
+    system_.setExternalLoad(system_.externalLoad(t_));
+  }
 }
 
 bool BeanieRun::crossBoundaries(double t) {
@@ -59,6 +70,15 @@ bool BeanieRun::advanceTo(double t) {
   if (!dp_.advanceTo(t, y_, false, barrier)) return false;
   t_ = t;
   return true;
+}
+
+bool BeanieRun::continueWith(BeanieSystemSpec spec) {
+  if (spec.beanies.size() != system_.spec().beanies.size() || !status().ok) return false;
+  // the integrator's right-hand side calls system_, so replacing it changes the dynamics
+  system_ = BeanieSystem(std::move(spec));
+  scheduleForces();  // the new spec's forces, from time() on
+  dp_.reset(t_, y_);
+  return dp_.status().ok;
 }
 
 const IntegratorStatus& BeanieRun::status() const {

@@ -169,7 +169,13 @@ class VortexRun {
   const IntegratorStatus& status() const;
   const std::vector<EjectionRecord>& ejections() const;   // applied so far
   long rhsEvaluations() const;
+  double lastStepSize() const;           // s, the last accepted step
   const VortexSystemSpec& spec() const;
+  // Continues from the state at time() with `spec`'s parameters (a branch): the same vortices,
+  // centre, heading and impulse L, the new body mass and spin (so the body's velocity follows
+  // from L), the new ejection schedule and gains (ejections due up to time() count as done).
+  // The starts in `spec` are ignored. False, and nothing changed, for another body radius.
+  bool continueWith(VortexSystemSpec spec);
   // Time of the next jump not yet applied: an ejection or a vortex put in (inf if none).
   double nextEjectionTime() const;
 

@@ -1,6 +1,8 @@
 #pragma once
 // The parts of the built-in systems' entries (internal to study/; system.cpp registers them).
 #include <memory>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "study/figure_panels.h"
@@ -22,6 +24,8 @@ std::unique_ptr<SamplePictures> makeVortexPictures(const scene::SceneSpec& spec,
 void beanieParameters(const scene::SceneSpec& spec, std::vector<Parameter>& out);
 void vortexParameters(const scene::SceneSpec& spec, std::vector<Parameter>& out);
 std::vector<Choice> beanieChoices(const scene::SceneSpec& spec);
+std::vector<std::pair<std::string, std::string>> beanieStartKeys();
+std::vector<std::pair<std::string, std::string>> vortexStartKeys();
 Perturbing beaniePerturbing();
 Perturbing vortexPerturbing();
 PanelPlot beaniePathsPanel(const PanelContext& ctx, const std::vector<PanelRun>& runs);

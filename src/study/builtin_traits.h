@@ -40,6 +40,7 @@ struct BeanieSystem {
     return beanieColumns(static_cast<int>(s.beanie().beanies.size()));
   }
   static void row(const Sample& s, std::vector<double>& row) { beanieRow(s, row); }
+  static bool continueWith(Run& r, const scene::SceneSpec& s) { return r.continueWith(s.beanie()); }
 };
 
 struct VortexSystem {
@@ -54,11 +55,12 @@ struct VortexSystem {
     return View(s.view, s.vortex().ejection, s.title, s.render.scale, w, h);
   }
   static Sample sample(const Run& r) { return {r.time(), r.state()}; }
-  static void addExtent(Extents& e, const Run& r) { e.add(r.state()); }
-  static void addSampleExtent(Extents& e, const Sample& s) { e.add(s.state); }
+  static void addExtent(Extents& e, const Run& r) { e.add(r.time(), r.state()); }
+  static void addSampleExtent(Extents& e, const Sample& s) { e.add(s.t, s.state); }
   static viz::Frame build(const View& v, const viz::VortexHistory& h, double t) { return v.build(h, t); }
   static std::vector<std::string> columns(const scene::SceneSpec&) { return vortexColumns(); }
   static void row(const Sample& s, std::vector<double>& row) { vortexRow(s.t, s.state, row); }
+  static bool continueWith(Run& r, const scene::SceneSpec& s) { return r.continueWith(s.vortex()); }
 };
 
 }  // namespace ambient::study

@@ -99,6 +99,18 @@ std::vector<Parameter> sceneParameters(const scene::SceneSpec& spec) {
   return out;
 }
 
+std::vector<std::pair<std::string, std::string>> beanieStartKeys() {
+  return {{"beanie", "x"},   {"beanie", "y"},      {"beanie", "theta"}, {"beanie", "phi"},
+          {"beanie", "xd"},  {"beanie", "yd"},     {"beanie", "thetad"}, {"beanie", "phid"},
+          {"platform", "x"}, {"platform", "y"},    {"platform", "xd"},  {"platform", "yd"}};
+}
+
+std::vector<std::pair<std::string, std::string>> vortexStartKeys() {
+  return {{"body", "x"},      {"body", "y"},      {"body", "theta"},        {"body", "u"},
+          {"body", "v"},      {"vortex", "x"},    {"vortex", "y"},          {"vortex", "kappa"},
+          {"neighbour", "x"}, {"neighbour", "y"}, {"neighbour", "impact_angle"}, {"neighbour", "kappa"}};
+}
+
 std::vector<Choice> beanieChoices(const scene::SceneSpec& spec) {
   const std::vector<std::string> drives = {"free", "servo", "holonomic", "accel", "tethered"};
   return {{"platform", "platform.drive", "drive", drives, static_cast<int>(spec.beanie().platform.drive)}};
@@ -107,6 +119,14 @@ std::vector<Choice> beanieChoices(const scene::SceneSpec& spec) {
 std::vector<Choice> sceneChoices(const scene::SceneSpec& spec) {
   const SystemEntry& e = systemOf(spec);
   return e.choices ? e.choices(spec) : std::vector<Choice>{};
+}
+
+bool setsInitialState(const scene::SceneSpec& spec, const std::string& key) {
+  // the (section, key) of the start keys the scene's system registered
+  const auto section_key = tableKey(key);
+  for (const auto& k : systemOf(spec).start_keys)
+    if (k == section_key) return true;
+  return false;
 }
 
 std::string defaultPlotColumn(const scene::SceneSpec& spec) { return systemOf(spec).plot_column; }

@@ -30,6 +30,9 @@ struct Choice {
 // the system's table, then [simulate] t_end
 std::vector<Parameter> sceneParameters(const scene::SceneSpec& spec);
 std::vector<Choice> sceneChoices(const scene::SceneSpec& spec);
+// Whether `key` only sets the state at t = 0 (a beanie's start, a free platform's start, a
+// vortex's place): a run continued from a later state does not depend on it.
+bool setsInitialState(const scene::SceneSpec& spec, const std::string& key);
 // the column a live plot shows first (a name of sampleColumns; "" = the first after t)
 std::string defaultPlotColumn(const scene::SceneSpec& spec);
 

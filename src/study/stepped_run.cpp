@@ -27,6 +27,8 @@ class TraitSteppedRun : public SteppedRun {
   }
   std::string failure() const override { return run_->status().message; }
   long rhsEvaluations() const override { return run_->rhsEvaluations(); }
+  double stepSize() const override { return run_->lastStepSize(); }
+  bool continueWith(const scene::SceneSpec& spec) override { return T::continueWith(*run_, spec); }
 
  private:
   std::unique_ptr<typename T::Run> run_;

@@ -3,6 +3,7 @@
 // run drawn from its history at any sample in any order: what an interactive front-end (the
 // viewer) needs of a system. Every system has both through its registration (system.h): the
 // built-in ones their own, any other one a default made of its sampler and its animation.
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -28,6 +29,14 @@ class SteppedRun {
   virtual RunSample sample() const = 0;  // at the last time advanced to
   virtual std::string failure() const = 0;
   virtual long rhsEvaluations() const = 0;
+  // s, the integrator's last accepted step (NaN: the system does not say)
+  virtual double stepSize() const { return std::numeric_limits<double>::quiet_NaN(); }
+  // Continues from the state at the last time advanced to with `spec`'s parameters (a branch);
+  // false, and nothing changed, when the system or the change does not allow it (the default).
+  virtual bool continueWith(const scene::SceneSpec& spec) {
+    (void)spec;
+    return false;
+  }
 };
 
 // Pictures of a run from its history, width × height px: the frame at sample k shows the

@@ -19,6 +19,16 @@
 
 namespace ambient::study {
 
+// The response curve's panel: the first [figure] sweep panel, else one plotting the metric's
+// natural column; a drive-frequency sweep always marks ω_nat and ω_mod (and the band).
+scene::PanelSpec sweepCurvePanel(const scene::SceneSpec& spec);
+// The response curve of spec's [sweep] on `panel` (sweepCurvePanel's): the metric of the first
+// results.size() values (evaluateMetric rows), as sweep figures draw it.
+viz::Plot sweepCurvePlot(const scene::SceneSpec& spec, const scene::PanelSpec& panel,
+                         const std::vector<std::vector<double>>& results);
+// the curve's x of a sweep value (for x = "M/m", the value over beanie 1's m)
+double sweepCurveX(const scene::SceneSpec& spec, const scene::PanelSpec& panel, double value);
+
 class SweepAnimation {
  public:
   // Builds every value's scene from `doc` with `sets` then "<parameter>=<value>" (a bad value is

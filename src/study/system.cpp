@@ -25,6 +25,7 @@ std::deque<SystemEntry> builtIn() {
   beanie.pictures = makeBeaniePictures;
   beanie.parameters = beanieParameters;
   beanie.choices = beanieChoices;
+  beanie.start_keys = beanieStartKeys();
   beanie.plot_column = "xi1";  // the first beanie's forward speed
   beanie.perturb = beaniePerturbing();
   beanie.paths_panel = beaniePathsPanel;
@@ -37,6 +38,7 @@ std::deque<SystemEntry> builtIn() {
   vortex.stepped = makeVortexSteppedRun;
   vortex.pictures = makeVortexPictures;
   vortex.parameters = vortexParameters;
+  vortex.start_keys = vortexStartKeys();
   vortex.plot_column = "u";  // the body's speed
   vortex.perturb = vortexPerturbing();
   vortex.paths_panel = vortexPathsPanel;

@@ -7,6 +7,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "scene/scene_spec.h"
@@ -49,6 +50,8 @@ struct SystemEntry {
   std::function<void(const scene::SceneSpec&, std::vector<Parameter>&)> parameters;
   std::function<std::vector<Choice>(const scene::SceneSpec&)> choices;
   std::string plot_column;
+  // the (section, key) of the keys that only set the state at t = 0 (setsInitialState)
+  std::vector<std::pair<std::string, std::string>> start_keys;
   // how a front-end's pointer perturbs it as [[event]]s (perturb.h)
   Perturbing perturb;
   // optional (empty: the panel kind or the metric is refused for this system)

@@ -8,5 +8,6 @@ using study::Choice;
 using study::Parameter;
 using study::sceneChoices;
 using study::sceneParameters;
+using study::setsInitialState;
 
 }  // namespace ambient::viewer

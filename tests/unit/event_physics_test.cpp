@@ -170,5 +170,40 @@ TEST(EjectionEvent, TakesTheScenesGammaAndAlphaByDefault) {
   EXPECT_EQ(spec.vortex().manual_ejections[0].alpha, 1.1);
 }
 
+// A branch (continueWith) takes the new spec's events from the branch time on: continued with
+// the same spec, before or inside a force, the run ends where the unbranched one does; with a
+// force added, the momentum changes by the part of F·Δt after the branch time.
+TEST(EventsAcrossABranch, AForceHoldsFromTheBranchTimeOn) {
+  const std::string force = "[[event]]\nkind = \"force\"\nt = 1.0\nduration = 0.6\nfx = 1.5\nfy = -0.8\ntarget = \"platform\"\n";
+  const scene::SceneSpec plain = fromText(kBeanies), forced = fromText(kBeanies + force);
+  sim::BeanieRun straight(forced.beanie(), forced.simulate.integrator());
+  ASSERT_TRUE(straight.advanceTo(4));
+  for (double at : {0.5, 1.25}) {
+    sim::BeanieRun run(forced.beanie(), forced.simulate.integrator());
+    ASSERT_TRUE(run.advanceTo(at));
+    ASSERT_TRUE(run.continueWith(forced.beanie()));
+    ASSERT_TRUE(run.advanceTo(4));
+    EXPECT_LT((run.state() - straight.state()).lpNorm<Eigen::Infinity>(), 1e-6) << "branch at " << at;
+  }
+  // no force before the branch at 1.25, the force after it: F·(1.6 − 1.25)
+  sim::BeanieRun late(plain.beanie(), plain.simulate.integrator());
+  const Eigen::Vector2d j0 = momentumAt(late, 1.25);
+  ASSERT_TRUE(late.continueWith(forced.beanie()));
+  expectNear(momentumAt(late, 4.0) - j0, 0.35 * Eigen::Vector2d(1.5, -0.8), 1e-6, "late force");
+}
+
+TEST(EventsAcrossABranch, AVortexPutInAfterTheBranchTimeIsPutIn) {
+  const std::string drop = "[[event]]\nkind = \"vortex\"\nt = 1.5\nx = -2.0\ny = 0.7\ngamma = 0.8\n";
+  const scene::SceneSpec plain = fromText(kVortex), dropped = fromText(kVortex + drop);
+  // before the event's time: it happens after the branch; after it: it counts as done
+  for (double at : {1.0, 2.0}) {
+    sim::VortexRun run(plain.vortex(), plain.simulate.integrator());
+    ASSERT_TRUE(run.advanceTo(at));
+    ASSERT_TRUE(run.continueWith(dropped.vortex()));
+    ASSERT_TRUE(run.advanceTo(4));
+    EXPECT_EQ(run.state().size(), at < 1.5 ? 2 : 1) << "branch at " << at;
+  }
+}
+
 }  // namespace
 }  // namespace ambient
