@@ -42,9 +42,10 @@ TEST(SessionBranch, AnEditAtThePlayheadKeepsThePastAndChangesTheFuture) {
   // a servo-driven beanie outside the band (omega = 0.6) goes nowhere; at t = 30 s the drive
   // moves into the band (1.2) and from then on it runs off. Without the plate, which covers
   // every place of the whole run (and so grows with the new future), a picture at t shows the
-  // samples up to t only, and the follow camera.
+  // samples up to t only, and the follow camera; smoothing 0, as the group camera's smoothing
+  // looks ahead (here 1.9 s of the run) and so frames just before the branch follow its future.
   Session s(options("fig3_8_trajectories.toml", {"platform.omega=0.6", "simulate.t_end=60.0", "render.width=320",
-                                                 "render.height=180", "view.layers=[\"trail\", \"beanie\", \"overlay\"]"}));
+                                                 "render.height=180", "view.smoothing=0", "view.layers=[\"trail\", \"beanie\", \"overlay\"]"}));
   ASSERT_TRUE(s.waitForSimulation(120));
   frames(s, 2);
   ASSERT_TRUE(clickWidget(s, "resimulate.playhead"));
