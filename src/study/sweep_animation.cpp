@@ -75,6 +75,15 @@ scene::PanelSpec sweepCurvePanel(const scene::SceneSpec& spec) {
   return p;
 }
 
+viz::Plot sweepCurvePlot(const scene::SceneSpec& spec, const scene::PanelSpec& panel,
+                         const std::vector<std::vector<double>>& results) {
+  return sweepPlot({spec, spec.beanie(), "", panel}, results).plot;
+}
+
+double sweepCurveX(const scene::SceneSpec& spec, const scene::PanelSpec& panel, double value) {
+  return panel.x == scene::SweepX::MassRatio ? value / spec.beanie().beanies.at(0).m : value;
+}
+
 SweepAnimation::SweepAnimation(const scene::SceneDocument& doc, const std::vector<std::string>& sets,
                                const scene::SceneSpec& spec,
                                const std::function<void(long, long)>& on_progress)
@@ -109,7 +118,7 @@ SweepAnimation::SweepAnimation(const scene::SceneDocument& doc, const std::vecto
   // axes fixed over the whole sweep; the whole curve drawn invisibly under every frame so that
   // the legend keeps the corner that suits the complete sweep
   panel_ = sweepCurvePanel(spec);
-  full_ = sweepPlot({base_, base_.beanie(), "", panel_}, results_).plot;
+  full_ = sweepCurvePlot(base_, panel_, results_);
   if (!full_.axes.xlim) full_.axes.xlim = paddedRange(full_, true);
   if (!full_.axes.ylim) full_.axes.ylim = paddedRange(full_, false);
   for (viz::PlotSeries& s : full_.series) {

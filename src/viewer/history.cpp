@@ -10,7 +10,6 @@ void History::clear(long generation) {
   samples_.clear();
   rows_.clear();
   steps_.clear();
-  extents_ = RunExtents();
   status_ = HistoryStatus();
   status_.generation = generation;
 }
@@ -27,9 +26,6 @@ void History::branch(long generation, long keep) {
   samples_.resize(keep);
   rows_.resize(keep);
   steps_.resize(keep);
-  // the extents of what is kept (the fit camera must not remember the dropped future)
-  extents_ = RunExtents();
-  for (const Sample& s : samples_) extents_.add(s);
   status_ = HistoryStatus();
   status_.generation = generation;
   status_.samples = keep;
@@ -47,13 +43,10 @@ void History::refuseBranch(long generation) {
 }
 
 bool History::append(long generation, Sample sample, double step_s) {
-  // the diagnostics row is computed outside the lock
-  std::vector<double> row;
-  diagnosticRow(sample, row);
+  std::vector<double> row = sample.row;  // copied outside the lock
   std::lock_guard lock(mutex_);
   if (generation != status_.generation || status_.complete) return false;
   status_.simulated_t = sampleTime(sample);
-  extents_.add(sample);
   samples_.push_back(std::move(sample));
   rows_.push_back(std::move(row));
   steps_.push_back(step_s);

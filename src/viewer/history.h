@@ -24,9 +24,8 @@ struct HistoryStatus {
 // What a reader sees under the lock.
 struct HistoryData {
   const std::vector<Sample>& samples;
-  const std::vector<std::vector<double>>& rows;  // diagnosticRow of each sample
+  const std::vector<std::vector<double>>& rows;  // the row of each sample (diagnosticColumns)
   const std::vector<double>& steps;              // s, the integrator's last step at each sample
-  const RunExtents& extents;                     // of the samples so far
   const HistoryStatus& status;
 };
 
@@ -49,7 +48,7 @@ class History {
   template <class Read>
   void read(Read&& read) const {
     std::lock_guard lock(mutex_);
-    read(HistoryData{samples_, rows_, steps_, extents_, status_});
+    read(HistoryData{samples_, rows_, steps_, status_});
   }
   // Blocks until `generation` holds more than `index` samples or is complete, at most
   // `timeout_s` seconds; true when the sample is there (tests and benchmarks).
@@ -65,7 +64,6 @@ class History {
   std::vector<Sample> samples_;
   std::vector<std::vector<double>> rows_;
   std::vector<double> steps_;
-  RunExtents extents_;
   HistoryStatus status_;
 };
 

@@ -1,5 +1,5 @@
 // Diagnostics: every diagnostics column at the sample on screen (energy and its drift, momenta,
-// the constraint residual, vortex count and gap: the columns of `ambient simulate`), the
+// the constraint residual, counts and gaps: the columns of `ambient simulate`), the
 // integrator's step size there, and a live
 // plot of any column (drawn into the picture by ambient's plot code, see addPlot).
 #include <algorithm>
@@ -36,7 +36,9 @@ void values(Session& session) {
   const HistoryStatus st = session.status();
   ImGui::Text("sample %ld of %ld (every %.4g s)", k, st.samples, session.playback().timeline().sampleInterval());
   // the integrator's last accepted step before this sample (adaptive: it follows the dynamics)
-  if (step > 0) ImGui::Text("step size %.3g s", step);
+  // (NaN: the system's run does not say)
+  if (std::isnan(step)) ImGui::TextUnformatted("step size \u2014");
+  else if (step > 0) ImGui::Text("step size %.3g s", step);
   else ImGui::TextUnformatted("step size: none yet (the start)");
   // every column, name and value
   const float h = ImGui::GetTextLineHeightWithSpacing() * 5.5f;

@@ -21,6 +21,10 @@ constexpr Control kControls[] = {
     {"F", "fit the camera to the whole run"},
     {"drag (left button)", "pan the picture"},
     {"wheel", "zoom about the cursor"},
+    {"P", "perturb mode on / off"},
+    {"drag a body (P)", "pull it with a spring"},
+    {"click the fluid (P)", "drop a point circulation"},
+    {"E", "eject a pair (Perturb's gamma, alpha)"},
     {"Tab", "hide / show all panels"},
     {"H, F1", "this help"},
     {"Esc", "quit"},
@@ -76,6 +80,7 @@ void drawPanels(Session& session) {
   if (shown.view) drawViewPanel(session);
   if (shown.diagnostics) drawDiagnosticsPanel(session);
   if (shown.sweep) drawSweepPanel(session);
+  drawPerturbPanel(session);
   drawHelpPanel(session);
 }
 

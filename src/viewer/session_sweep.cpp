@@ -5,7 +5,6 @@
 
 #include <cmath>
 
-#include "study/figure_panels.h"
 #include "study/sweep_animation.h"
 #include "viewer/panel_plot.h"
 #include "viewer/parameters.h"
@@ -18,11 +17,6 @@ namespace {
 // light colours for the curves on the dark panel, one per series
 constexpr viz::Color kCurveColors[] = {{0.35f, 0.75f, 1.0f, 1}, {1.0f, 0.7f, 0.3f, 1}, {0.6f, 0.9f, 0.5f, 1}};
 constexpr viz::Color kCurrent{1.0f, 0.3f, 0.25f, 1};
-
-// the curve's x of a sweep value (the mass ratio M/m divides by beanie 1's m)
-double curveX(const scene::SceneSpec& spec, const scene::PanelSpec& panel, double value) {
-  return panel.x == scene::SweepX::MassRatio ? value / spec.beanie().beanies.at(0).m : value;
-}
 
 }  // namespace
 
@@ -81,17 +75,20 @@ void Session::addSweepPlot(viz::Frame& frame) {
   const std::vector<std::vector<double>> results = sweep_->results();
   if (results.empty()) return;  // nothing to plot yet (or a system without sweep metrics)
   const scene::PanelSpec panel = study::sweepCurvePanel(spec_);
-  viz::Plot plot = study::sweepPlot({spec_, spec_.beanie(), "", panel}, results).plot;
+  viz::Plot plot = study::sweepCurvePlot(spec_, panel, results);
   plot.axes.title.clear();  // the panel's own title says it
   // x fixed over the whole sweep from the first point, 4 % padding, so the curve grows into it
   const std::vector<double>& values = spec_.sweep.values;
   double lo = INFINITY, hi = -INFINITY;
-  for (double v : values) lo = std::min(lo, curveX(spec_, panel, v)), hi = std::max(hi, curveX(spec_, panel, v));
+  for (double v : values) {
+    const double x = study::sweepCurveX(spec_, panel, v);
+    lo = std::min(lo, x), hi = std::max(hi, x);
+  }
   if (!plot.axes.xlim && !plot.axes.xlog && hi > lo) plot.axes.xlim = std::make_pair(lo - 0.04 * (hi - lo), hi + 0.04 * (hi - lo));
   for (size_t c = 0; c < plot.series.size(); ++c) plot.series[c].color = kCurveColors[c % 3];
   // the current value: a solid mark, and a large red marker on a point at exactly that value
   if (const auto now = sweptValue()) {
-    plot.marks.push_back({curveX(spec_, panel, *now), "", kCurrent, false});
+    plot.marks.push_back({study::sweepCurveX(spec_, panel, *now), "", kCurrent, false});
     const size_t n = plot.series.size();
     for (size_t c = 0; c < n; ++c)
       for (size_t i = 0; i < results.size(); ++i)

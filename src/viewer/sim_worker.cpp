@@ -37,7 +37,7 @@ void SimWorker::run(const Job& job) {
     if (latest_.load() != job.generation) break;
     const double t = std::min(tl.sampleTime(k), tl.t_end);
     if (!stepper.advanceTo(t)) {
-      error = "simulation failed: " + stepper.error();
+      error = "simulation failed: " + stepper.failure();
       break;
     }
     // samples before `keep` are in the history already (the run before the branch)

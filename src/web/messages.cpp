@@ -14,8 +14,9 @@ using viewer::Key;
 
 constexpr std::array<const char*, static_cast<int>(Key::Count)> kKeyNames = {
     "Space", "Enter", "Escape", "Tab", "Backspace", "Delete", "Insert", "Home", "End", "PageUp", "PageDown",
-    "Left",  "Right", "Up",     "Down", "A",        "C",      "F",      "H",    "L",   "R",      "V",
-    "X",     "Y",     "Z",      "F1"};
+    "Left",  "Right", "Up",     "Down", "A",        "C",      "E",      "F",    "H",   "L",      "P",
+    "R",     "V",     "X",      "Y",    "Z",        "F1"};
+static_assert(kKeyNames.back() != nullptr, "one name per viewer::Key");
 
 // the fields of a message split at single spaces; the last field of an edit keeps its spaces
 std::vector<std::string_view> fields(std::string_view text, size_t at_most) {

@@ -112,7 +112,7 @@
     Insert: 'Insert', Home: 'Home', End: 'End', PageUp: 'PageUp', PageDown: 'PageDown', ArrowLeft: 'Left',
     ArrowRight: 'Right', ArrowUp: 'Up', ArrowDown: 'Down', F1: 'F1',
   };
-  const keyName = (e) => keys[e.key] || (/^[acfhlrvxyz]$/i.test(e.key) ? e.key.toUpperCase() : null);
+  const keyName = (e) => keys[e.key] || (/^[acefhlprvxyz]$/i.test(e.key) ? e.key.toUpperCase() : null);
   canvas.addEventListener('keydown', (e) => {
     modifiers(e);
     const k = keyName(e);
