@@ -24,6 +24,7 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 include(cmake/warnings.cmake)
 include(cmake/sanitize.cmake)
 include(cmake/fuzz.cmake)
+include(cmake/embed_files.cmake)
 
 # the layers, lowest first; a layer links only the layers below it
 add_subdirectory(src/sim)

@@ -1,15 +1,5 @@
 # OpenGL 3.3 core through OSMesa: the only layer that calls gl*
 
-# shaders/ embedded at build time into a name -> source table
-file(GLOB shader_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*)
-set(shader_table ${CMAKE_CURRENT_BINARY_DIR}/shader_table.cpp)
-add_custom_command(
-  OUTPUT ${shader_table}
-  COMMAND ${CMAKE_COMMAND} -DSHADER_DIR=${PROJECT_SOURCE_DIR}/shaders -DOUTPUT=${shader_table}
-          -P ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
-  DEPENDS ${shader_files} ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
-  COMMENT "Embedding shaders")
-
 # Dear ImGui's OpenGL 3 backend, built from the source file Debian's libimgui-dev ships;
 # GL entry points come from libOSMesa (GL_GLEXT_PROTOTYPES), not ImGui's own loader
 set(imgui_backend /usr/share/doc/libimgui-dev/examples/backends/imgui_impl_opengl3.cpp)
@@ -20,7 +10,9 @@ target_include_directories(ambient_imgui_gl3 PUBLIC /usr/include/imgui/backends)
 target_link_libraries(ambient_imgui_gl3 PUBLIC PkgConfig::IMGUI PkgConfig::OSMESA)
 
 ambient_layer(ambient_render)
-target_sources(ambient_render PRIVATE ${shader_table})
+# shaders/ embedded at build time into a name -> source table
+ambient_embed_files(ambient_render ${PROJECT_SOURCE_DIR}/shaders render/shader_sources.h ambient::render::shaderSources
+                    *.vert *.frag *.glsl)
 target_compile_definitions(ambient_render PRIVATE GL_GLEXT_PROTOTYPES)
 target_link_libraries(ambient_render PUBLIC ambient_viz ambient_image
                       PRIVATE ambient_font ambient_imgui_gl3 PkgConfig::OSMESA PkgConfig::IMGUI glm::glm)

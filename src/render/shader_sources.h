@@ -1,5 +1,5 @@
 #pragma once
-// The shaders in shaders/, embedded at build time (see cmake/embed_shaders.cmake).
+// The shaders in shaders/, embedded at build time (see cmake/embed_files.cmake).
 #include <map>
 #include <string>
 

@@ -3,15 +3,7 @@
 pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)
 find_package(Boost 1.74 REQUIRED)
 
-file(GLOB page_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/page/*)
-set(page_table ${CMAKE_CURRENT_BINARY_DIR}/page_table.cpp)
-add_custom_command(
-  OUTPUT ${page_table}
-  COMMAND ${CMAKE_COMMAND} -DPAGE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/page -DOUTPUT=${page_table}
-          -P ${PROJECT_SOURCE_DIR}/cmake/embed_page.cmake
-  DEPENDS ${page_files} ${PROJECT_SOURCE_DIR}/cmake/embed_page.cmake
-  COMMENT "Embedding the serve page")
-
 ambient_layer(ambient_web)
-target_sources(ambient_web PRIVATE ${page_table})
+ambient_embed_files(ambient_web ${CMAKE_CURRENT_SOURCE_DIR}/page web/page_assets.h ambient::web::pageFiles
+                    *.html *.js *.css)
 target_link_libraries(ambient_web PUBLIC ambient_viewer Boost::headers Threads::Threads PRIVATE PkgConfig::TURBOJPEG)

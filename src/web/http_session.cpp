@@ -70,7 +70,7 @@ void HttpSession::respond(Request req) {
     return;
   }
   if (path == "/" || path == "/index.html" || path == "/client.js") {
-    const PageAsset* a = pageAsset(path == "/client.js" ? "client.js" : "index.html");
+    const auto a = pageAsset(path == "/client.js" ? "client.js" : "index.html");
     if (a) return send(http::status::ok, std::string(a->content_type), std::string(a->body), keep);
   }
   if (path == "/status") return send(http::status::ok, "application/json", hub_.statusJson(), keep);

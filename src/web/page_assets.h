@@ -1,6 +1,9 @@
 #pragma once
 // The page's files (src/web/page/), embedded in the binary at build time by
-// cmake/embed_page.cmake, so the server needs nothing beside it and there is no build step.
+// cmake/embed_files.cmake, so the server needs nothing beside it and there is no build step.
+#include <map>
+#include <optional>
+#include <string>
 #include <string_view>
 
 namespace ambient::web {
@@ -10,7 +13,10 @@ struct PageAsset {
   std::string_view body;
 };
 
-// The file `name` ("index.html", "client.js"), or nullptr.
-const PageAsset* pageAsset(std::string_view name);
+// File name -> text, as embedded.
+const std::map<std::string, std::string>& pageFiles();
+
+// The file `name` ("index.html", "client.js") with its content type, or nothing.
+std::optional<PageAsset> pageAsset(std::string_view name);
 
 }  // namespace ambient::web
