@@ -108,7 +108,7 @@ CLI::App* addServe(CLI::App& app, ServeArgs& a) {
   c->footer("Open the printed URL in a browser; from another machine through an SSH tunnel:\n"
             "  ssh -L 8080:localhost:8080 cluster-node   (then open http://127.0.0.1:8080/)\n"
             "Every connected page sees and drives the same session (at most 8 at once).\n"
-            "Ctrl-C stops the server. Keys and mouse, as in the window:\n" + viewer::controlsHelp());
+            "Ctrl-C stops the server. Keys and mouse, as in the window:\n" + viewer::controlsHelp(false));
   return c;
 }
 

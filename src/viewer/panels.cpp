@@ -46,9 +46,15 @@ void noteItem(Session& session, const std::string& key) {
   session.noteWidget(key, {a.x, a.y, b.x - a.x, b.y - a.y});
 }
 
-std::string controlsHelp() {
+namespace {
+// the Esc row only where Esc closes something (the window, not a served page)
+bool listed(const Control& c, bool esc_quits) { return esc_quits || std::string(c.keys) != "Esc"; }
+}  // namespace
+
+std::string controlsHelp(bool esc_quits) {
   std::ostringstream s;
-  for (const Control& c : kControls) s << "  " << c.keys << std::string(22 - std::string(c.keys).size(), ' ') << c.what << "\n";
+  for (const Control& c : kControls)
+    if (listed(c, esc_quits)) s << "  " << c.keys << std::string(22 - std::string(c.keys).size(), ' ') << c.what << "\n";
   return s.str();
 }
 
@@ -62,6 +68,7 @@ void drawHelpPanel(Session& session) {
   if (ImGui::Begin("Help", &shown.help, ImGuiWindowFlags_NoCollapse)) {
     if (ImGui::BeginTable("keys", 2)) {
       for (const Control& c : kControls) {
+        if (!listed(c, session.escQuits())) continue;
         ImGui::TableNextColumn();
         ImGui::TextUnformatted(c.keys);
         ImGui::TableNextColumn();

@@ -20,6 +20,6 @@ void drawPerturbPanel(Session& session);  // open in perturb mode (P)
 
 // The keyboard and mouse controls, one per line ("Space  play / pause"), for the Help panel and
 // `ambient view --help`.
-std::string controlsHelp();
+std::string controlsHelp(bool esc_quits = true);
 
 }  // namespace ambient::viewer

@@ -40,7 +40,7 @@ bool sameGrid(const Timeline& a, const Timeline& b) {
 
 Session::Session(const SessionOptions& o)
     : doc_(std::make_shared<scene::SceneDocument>(o.scene)), scene_path_(o.scene), edits_(o.sets), width_(o.width), height_(o.height),
-      ui_scale_(o.ui_scale), export_dir_(o.export_dir) {
+      ui_scale_(o.ui_scale), export_dir_(o.export_dir), esc_quits_(o.esc_quits) {
   std::lock_guard lock(imguiLock());
   spec_ = doc_->spec(edits_.overrides());
   file_time_ = fileTime(scene_path_);
@@ -223,7 +223,7 @@ void Session::shortcut(Key key) {
     case Key::H:
     case Key::F1: panels_.help = !panels_.help; break;
     case Key::Tab: panels_.all = !panels_.all; break;
-    case Key::Escape: quit_ = true; break;
+    case Key::Escape: quit_ = esc_quits_; break;
     default: break;
   }
 }

@@ -44,6 +44,7 @@ struct SessionOptions {
   bool playing = true;             // start playing
   double at = 0;                   // s, the playhead at the start
   std::string export_dir;          // where Save PNG / Save as scene / Render MP4 write ("" = cwd)
+  bool esc_quits = true;           // Esc asks the front-end to close (a window; a served page has no such key)
 };
 
 // which panels are open
@@ -68,6 +69,7 @@ class Session {
   // Valid until the next call. Throws render::RenderError.
   const image::Image& render();
   bool quitRequested() const { return quit_; }
+  bool escQuits() const { return esc_quits_; }
   // Whether render() would show anything new (input, playing, simulation or export progress);
   // a front-end may skip idle frames.
   bool needsRender() const;
@@ -264,6 +266,7 @@ class Session {
   std::string message_;
   std::array<char, 256> export_stem_{"ambient_view"};
   std::string export_dir_;
+  bool esc_quits_ = true;  // SessionOptions::esc_quits
 };
 
 }  // namespace ambient::viewer

@@ -12,12 +12,6 @@ namespace {
 
 using namespace testing;
 
-int column(const Session& s, const std::string& name) {
-  for (size_t i = 0; i < s.columns().size(); ++i)
-    if (s.columns()[i] == name) return static_cast<int>(i);
-  return -1;
-}
-
 // mean of a column over samples with t in [t0, t1]
 double meanOver(const Session& s, const std::string& name, double t0, double t1) {
   const int c = column(s, name);

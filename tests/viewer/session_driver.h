@@ -57,6 +57,22 @@ inline bool clickWidget(Session& s, const std::string& widget, bool ctrl = false
   return true;
 }
 
+// a left-button drag of the widget `key` from its centre by dx px; with release = false the
+// button stays held (the caller releases it)
+inline bool dragWidget(Session& s, const std::string& widget, float dx, bool release = true) {
+  const auto r = s.widget(widget);
+  if (!r) return false;
+  const float x = (*r)[0] + 0.5f * (*r)[2], y = (*r)[1] + 0.5f * (*r)[3];
+  moveTo(s, x, y);
+  s.handle(MouseButton{0, true});
+  frames(s, 2);
+  moveTo(s, x + dx, y);
+  if (!release) return true;
+  s.handle(MouseButton{0, false});
+  frames(s, 2);
+  return true;
+}
+
 inline void type(Session& s, const std::string& text) {
   for (char c : text) s.handle(TextInput{static_cast<uint32_t>(c)});
   frames(s, 1);
@@ -68,6 +84,13 @@ inline bool typeInto(Session& s, const std::string& widget, const std::string& v
   type(s, value);
   key(s, Key::Enter);
   return true;
+}
+
+// the index of the `simulate` column `name` in the session's rows, or -1
+inline int column(const Session& s, const std::string& name) {
+  for (size_t i = 0; i < s.columns().size(); ++i)
+    if (s.columns()[i] == name) return static_cast<int>(i);
+  return -1;
 }
 
 inline bool sameImage(const image::Image& a, const image::Image& b) {

@@ -11,12 +11,6 @@ namespace {
 
 using namespace testing;
 
-int column(const Session& s, const std::string& name) {
-  for (size_t i = 0; i < s.columns().size(); ++i)
-    if (s.columns()[i] == name) return static_cast<int>(i);
-  return -1;
-}
-
 std::vector<std::vector<double>> rows(const Session& s) {
   std::vector<std::vector<double>> out;
   s.history().read([&](const HistoryData& h) { out = h.rows; });

@@ -14,9 +14,7 @@ using namespace testing;
 
 // mean of column `name` over the second half of the run (the steady state)
 double lateMean(const Session& s, const std::string& name) {
-  int col = -1;
-  for (size_t i = 0; i < s.columns().size(); ++i)
-    if (s.columns()[i] == name) col = static_cast<int>(i);
+  const int col = column(s, name);
   double sum = 0;
   long n = 0;
   s.history().read([&](const HistoryData& h) {
@@ -74,15 +72,7 @@ TEST(Session, DraggingTheFrequencyFieldIntoTheBandRaisesTheMeanSpeed) {
   ASSERT_TRUE(s.waitForSimulation(120));
   frames(s, 3);
   const double outside = lateMean(s, "xi1");
-  const auto r = s.widget("platform.omega");
-  ASSERT_TRUE(r);
-  const float x = (*r)[0] + 0.5f * (*r)[2], y = (*r)[1] + 0.5f * (*r)[3];
-  moveTo(s, x, y);
-  s.handle(MouseButton{0, true});
-  frames(s, 2);
-  moveTo(s, x + 120, y);
-  s.handle(MouseButton{0, false});
-  frames(s, 2);
+  ASSERT_TRUE(dragWidget(s, "platform.omega", 120));
   EXPECT_NEAR(s.spec().beanie().platform.omega, 1.2, 0.02);
   EXPECT_EQ(s.spec().view.camera.mode, scene::CameraMode::Group);  // the scene's: a drag on a panel is no pan
   ASSERT_TRUE(s.waitForSimulation(120));
@@ -95,14 +85,7 @@ TEST(Session, TheKeysStillWorkAfterASliderDrag) {
   Session s(options("fig3_8_trajectories.toml", {"platform.omega=0.6"}));
   ASSERT_TRUE(s.waitForSimulation(120));
   frames(s, 3);
-  const auto r = s.widget("platform.omega");
-  ASSERT_TRUE(r);
-  const float x = (*r)[0] + 0.5f * (*r)[2], y = (*r)[1] + 0.5f * (*r)[3];
-  moveTo(s, x, y);
-  s.handle(MouseButton{0, true});
-  frames(s, 2);
-  moveTo(s, x + 40, y);
-  frames(s, 1);
+  ASSERT_TRUE(dragWidget(s, "platform.omega", 40, false));
   EXPECT_GT(s.spec().beanie().platform.omega, 0.65);  // the drag edited the field
   // the release and a key come before the next frame (as from a busy machine or a browser):
   // the panels' state of the last frame still has the field held, yet Space is no typing
@@ -220,8 +203,22 @@ TEST(Session, AResizeRendersAtTheNewSizeAndAHiDpiScaleEnlargesThePanels) {
 
 TEST(Session, HelpListsTheKeys) {
   const std::string help = controlsHelp();
-  for (const char* k : {"Space", "Right / Left", "F", "Tab", "H, F1", "wheel"})
+  for (const char* k : {"Space", "Right / Left", "F", "Tab", "H, F1", "wheel", "Esc"})
     EXPECT_NE(help.find(k), std::string::npos) << k;
+}
+
+TEST(Session, EscQuitsOnlyWhereThereIsSomethingToClose) {
+  // a window closes on Esc; a served page has nothing to close, and its help says no such key
+  Session window(options("beanie_passive.toml"));
+  key(window, Key::Escape);
+  EXPECT_TRUE(window.quitRequested());
+  SessionOptions o = options("beanie_passive.toml");
+  o.esc_quits = false;
+  Session page(o);
+  key(page, Key::Escape);
+  EXPECT_FALSE(page.quitRequested());
+  EXPECT_EQ(controlsHelp(false).find("Esc"), std::string::npos);
+  EXPECT_NE(controlsHelp(false).find("Space"), std::string::npos);
 }
 
 }  // namespace
