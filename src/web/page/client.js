@@ -14,6 +14,15 @@
   const stats = { frames: 0, lastFrame: 0, width: 0, height: 0, ack: 0, connected: false, client: 0, files: [] };
   window.ambient = stats;
 
+  // pings waiting for their answer: a frame drawn on the canvas, or an ack when the picture
+  // did not change (benchmarks measure input to picture with these)
+  let waiting = [];
+  function answer(ack, by) {
+    if (ack > stats.ack) stats.ack = ack;
+    const now = performance.now();
+    waiting = waiting.filter((w) => (w.id <= ack ? (w.resolve({ by, ms: now - w.t0 }), false) : true));
+  }
+
   let ws = null;
   const send = (m) => { if (ws && ws.readyState === 1) ws.send(m); };
 
@@ -43,7 +52,7 @@
       ctx.drawImage(bitmap, 0, 0);
       bitmap.close();
       stats.frames++; stats.lastFrame = number; stats.width = w; stats.height = h;
-      if (ack > stats.ack) stats.ack = ack;
+      answer(ack, 'frame');
     }).catch(() => {}).finally(() => {
       decoding = false;
       if (pending) { const b = pending; pending = null; show(b); }
@@ -54,7 +63,7 @@
     let m;
     try { m = JSON.parse(json); } catch (e) { return; }
     if (m.type === 'hello') stats.client = m.client;
-    else if (m.type === 'ack' && m.id > stats.ack) stats.ack = m.id;
+    else if (m.type === 'ack') answer(m.id, 'ack');
     else if (m.type === 'edit' && !m.ok) stateEl.textContent = m.key + ': ' + m.error;
     else if (m.type === 'files') showFiles(m.files);
   }
@@ -144,6 +153,11 @@
   // a ping the next frame (or an ack) answers: how long input takes to show (benchmarks)
   let pingId = 0;
   window.ambient.ping = () => { send('p ' + (++pingId)); return pingId; };
+  // sends a ping; resolves to { by: 'frame' | 'ack', ms } once the page has its answer
+  window.ambient.pingAnswered = () => {
+    const t0 = performance.now(), id = window.ambient.ping();
+    return new Promise((resolve) => waiting.push({ id, t0, resolve }));
+  };
   window.ambient.send = send;
   connect();
   canvas.focus();
