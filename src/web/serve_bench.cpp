@@ -60,6 +60,7 @@ ServeBenchResult benchmarkServe(const std::string& scene, int width, int height,
   asio::io_context io;
   websocket::stream<asio::ip::tcp::socket> ws(io);
   ws.next_layer().connect({asio::ip::make_address("127.0.0.1"), static_cast<unsigned short>(port.load())});
+  ws.next_layer().set_option(asio::ip::tcp::no_delay(true));  // as browsers do: input goes out at once
   ws.handshake("127.0.0.1", "/ws");
   const auto say = [&](const std::string& m) {
     ws.text(true);

@@ -38,8 +38,14 @@ class Listener : public std::enable_shared_from_this<Listener> {
         if (ec != asio::error::operation_aborted) self->accept();
         return;
       }
-      if (self->hub_.httpConnections() >= self->hub_.limits().max_connections) socket.close(ec);
-      else std::make_shared<HttpSession>(std::move(socket), self->hub_, self->config_)->start();
+      if (self->hub_.httpConnections() >= self->hub_.limits().max_connections) {
+        socket.close(ec);
+      } else {
+        // frames and acks go out at once: without this, a frame's last partial segment waits
+        // for the page's delayed ACK (Nagle), up to 40 ms on Linux
+        socket.set_option(tcp::no_delay(true), ec);
+        std::make_shared<HttpSession>(std::move(socket), self->hub_, self->config_)->start();
+      }
       self->accept();
     });
   }

@@ -17,10 +17,11 @@
   // pings waiting for their answer: a frame drawn on the canvas, or an ack when the picture
   // did not change (benchmarks measure input to picture with these)
   let waiting = [];
-  function answer(ack, by) {
+  // (arrived: when the answering message came, ms of performance.now())
+  function answer(ack, by, arrived) {
     if (ack > stats.ack) stats.ack = ack;
     const now = performance.now();
-    waiting = waiting.filter((w) => (w.id <= ack ? (w.resolve({ by, ms: now - w.t0 }), false) : true));
+    waiting = waiting.filter((w) => (w.id <= ack ? (w.resolve({ by, ms: now - w.t0, arrived_ms: arrived - w.t0 }), false) : true));
   }
 
   let ws = null;
@@ -41,8 +42,8 @@
 
   // --- frames: 12-byte header (frame number, ping answered, width, height), then the JPEG
   let decoding = false, pending = null;
-  function show(buffer) {
-    if (decoding) { pending = buffer; return; }  // newest wins here too
+  function show(buffer, arrived = performance.now()) {
+    if (decoding) { pending = { buffer, arrived }; return; }  // newest wins here too
     decoding = true;
     const head = new DataView(buffer, 0, 12);
     const number = head.getUint32(0, true), ack = head.getUint32(4, true);
@@ -52,10 +53,10 @@
       ctx.drawImage(bitmap, 0, 0);
       bitmap.close();
       stats.frames++; stats.lastFrame = number; stats.width = w; stats.height = h;
-      answer(ack, 'frame');
+      answer(ack, 'frame', arrived);
     }).catch(() => {}).finally(() => {
       decoding = false;
-      if (pending) { const b = pending; pending = null; show(b); }
+      if (pending) { const p = pending; pending = null; show(p.buffer, p.arrived); }
     });
   }
 
@@ -63,7 +64,7 @@
     let m;
     try { m = JSON.parse(json); } catch (e) { return; }
     if (m.type === 'hello') stats.client = m.client;
-    else if (m.type === 'ack') answer(m.id, 'ack');
+    else if (m.type === 'ack') answer(m.id, 'ack', performance.now());
     else if (m.type === 'edit' && !m.ok) stateEl.textContent = m.key + ': ' + m.error;
     else if (m.type === 'files') showFiles(m.files);
   }
@@ -153,7 +154,8 @@
   // a ping the next frame (or an ack) answers: how long input takes to show (benchmarks)
   let pingId = 0;
   window.ambient.ping = () => { send('p ' + (++pingId)); return pingId; };
-  // sends a ping; resolves to { by: 'frame' | 'ack', ms } once the page has its answer
+  // sends a ping; resolves to { by: 'frame' | 'ack', ms, arrived_ms } once the page has drawn
+  // its answer (ms) and since the answer arrived (arrived_ms), both from the ping
   window.ambient.pingAnswered = () => {
     const t0 = performance.now(), id = window.ambient.ping();
     return new Promise((resolve) => waiting.push({ id, t0, resolve }));
