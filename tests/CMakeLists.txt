@@ -28,5 +28,5 @@ include(golden/golden.cmake)
 include(cli/cli.cmake)
 ambient_test_folder(viewer viewer ambient_viewer)
 # `ambient serve`: its pieces without a network, then the server in chromium and under abuse
-ambient_test_folder(web serve ambient_web)
+ambient_test_folder(web serve ambient_web ambient_output PkgConfig::LIBAV)
 include(browser/browser.cmake)

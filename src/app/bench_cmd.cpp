@@ -49,13 +49,19 @@ void benchView() {
   }
 }
 
-// `ambient serve` at 1280x720 to a WebSocket client in this process, on the default scene
+// `ambient serve` at 1280x720 to a WebSocket client in this process, on the default scene,
+// once per codec
 void benchServe() {
   const std::string scene = defaultScenePath();
-  const web::ServeBenchResult r = web::benchmarkServe(scene, 1280, 720, 10, 40);
-  std::printf("serve: beanie_passive.toml 1280x720, JPEG q85, local client: %5.1f frames/s delivered (%.0f kB a frame); "
-              "input to its frame: median %.0f ms, p95 %.0f ms (%d inputs)\n",
-              r.fps, r.kbytes_per_frame, r.latency_ms_median, r.latency_ms_p95, r.latency_samples);
+  for (const web::Codec codec : {web::Codec::Jpeg, web::Codec::H264}) {
+    const web::ServeBenchResult r = web::benchmarkServe(scene, 1280, 720, 10, 40, codec);
+    std::printf("serve: beanie_passive.toml 1280x720, %s, local client: %5.1f frames/s delivered (%.1f kB a frame%s); "
+                "input to its frame: median %.0f ms, p95 %.0f ms (%d inputs); load average %.2f before\n",
+                codec == web::Codec::H264 ? "H.264 crf 23 superfast" : "JPEG q85", r.fps, r.kbytes_per_frame,
+                codec == web::Codec::H264 ? (", " + std::to_string(r.key_frames) + " IDRs").c_str() : "",
+                r.latency_ms_median, r.latency_ms_p95, r.latency_samples, r.load_before);
+    std::fflush(stdout);
+  }
 }
 
 }  // namespace

@@ -17,7 +17,7 @@ std::string avError(int code) {
   return text;
 }
 
-CodecContextPtr openH264Encoder(const Mp4Options& options, bool global_header) {
+CodecContextPtr openH264Encoder(const Mp4Options& options, bool global_header, const char* tune) {
   // validate what libx264 would otherwise reject with a vaguer message
   if (options.width <= 0 || options.height <= 0 || options.width % 2 != 0 ||
       options.height % 2 != 0) {
@@ -60,6 +60,7 @@ CodecContextPtr openH264Encoder(const Mp4Options& options, bool global_header) {
   av_dict_set(&dict, "preset", options.preset.c_str(), 0);
   av_dict_set(&dict, "profile", options.profile.c_str(), 0);
   av_dict_set(&dict, "crf", std::to_string(options.crf).c_str(), 0);
+  if (tune != nullptr) av_dict_set(&dict, "tune", tune, 0);
   const int ret = avcodec_open2(ctx.get(), codec, &dict);
   const int unused = av_dict_count(dict);
   av_dict_free(&dict);

@@ -31,8 +31,9 @@ using PacketPtr = std::unique_ptr<AVPacket, PacketDeleter>;
 // An opened libx264 encoder: yuv420p, time base 1/fps, BT.709 primaries/transfer/matrix tags,
 // limited (MPEG) range, with options.crf, preset, profile and threads. `global_header` for
 // containers that want the SPS/PPS out of band (MP4). Throws EncodeError with the reason.
+// `tune`, when given, is x264's --tune (the live stream: "zerolatency").
 // The first call lowers FFmpeg's log level from the default (info) to warnings.
-CodecContextPtr openH264Encoder(const Mp4Options& options, bool global_header);
+CodecContextPtr openH264Encoder(const Mp4Options& options, bool global_header, const char* tune = nullptr);
 
 // A writable yuv420p frame of the given size.
 FramePtr allocYuvFrame(int width, int height);

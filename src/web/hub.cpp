@@ -17,9 +17,10 @@ int Hub::join(const std::shared_ptr<WsClient>& client) {
   client->setId(id);
   ++counters_.clients_joined;
   state_.clients = clients();
+  countCodecs();
   state_.render_now = true;
   // the newest frame at once; a fresh one follows
-  if (last_) client->sendFrame(last_);
+  if (last_ && last_->jpeg) client->sendFrame(last_);
   logLine("client " + std::to_string(id) + " connected (" + std::to_string(clients()) + " now)");
   return id;
 }
@@ -27,7 +28,31 @@ int Hub::join(const std::shared_ptr<WsClient>& client) {
 void Hub::leave(int id) {
   if (clients_.erase(id) == 0) return;
   state_.clients = clients();
+  countCodecs();
   logLine("client " + std::to_string(id) + " left (" + std::to_string(clients()) + " now)");
+}
+
+void Hub::setCodec(int id, Codec codec) {
+  const auto it = clients_.find(id);
+  if (it == clients_.end()) return;
+  it->second->setCodec(codec);
+  countCodecs();
+  logLine("client " + std::to_string(id) + ": frames as " + (codec == Codec::H264 ? "H.264" : "JPEG"));
+  if (codec == Codec::H264) state_.want_idr = true;
+  state_.render_now = true;
+}
+
+void Hub::requestKey() {
+  ++counters_.key_requests;
+  state_.want_idr = true;
+  state_.render_now = true;
+}
+
+void Hub::countCodecs() {
+  int h264 = 0;
+  for (const auto& [id, c] : clients_) h264 += c->codec() == Codec::H264;
+  state_.h264_clients = h264;
+  state_.jpeg_clients = clients() - h264;
 }
 
 void Hub::closeAll() {
@@ -35,6 +60,7 @@ void Hub::closeAll() {
   for (auto& [id, c] : all) c->close();
   clients_.clear();
   state_.clients = 0;
+  countCodecs();
 }
 
 void Hub::frame(EncodedFrame f) {
@@ -64,7 +90,8 @@ std::string Hub::statusJson() {
   const HubCounters& k = counters_;
   std::string j = "{";
   j += "\"clients\":" + std::to_string(clients()) + ",\"clients_joined\":" + std::to_string(k.clients_joined) +
-       ",\"clients_refused\":" + std::to_string(k.clients_refused);
+       ",\"clients_refused\":" + std::to_string(k.clients_refused) + ",\"h264_clients\":" + std::to_string(h264Clients()) +
+       ",\"key_requests\":" + std::to_string(k.key_requests);
   j += ",\"frames_sent\":" + std::to_string(k.frames_sent) + ",\"frames_skipped\":" + std::to_string(k.frames_skipped) +
        ",\"frames_rendered\":" + std::to_string(s.frames_rendered) +
        ",\"last_frame\":" + std::to_string(last_ ? last_->number : 0);

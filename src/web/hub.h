@@ -1,7 +1,8 @@
 #pragma once
 // Hub: the connected clients, on the network thread. It hands every client the newest frame
-// (each client has one pending slot: latest wins), routes notices to one client or all, keeps
-// the last frame for a client that joins and for /frame.png, and counts what /status shows.
+// (a JPEG client has one pending slot: latest wins; an H.264 client a short chain, ws_client.h),
+// routes notices to one client or all, keeps the last frame for a client that joins and for
+// /frame.png, counts the clients of each codec for the encoder, and what /status shows.
 // Only the network thread calls it (the session and encoder threads post to it).
 #include <cstdint>
 #include <map>
@@ -15,9 +16,12 @@ namespace ambient::web {
 
 class WsClient;
 
+// one picture as each codec some client wants it (null: no client wanted it)
 struct EncodedFrame {
   std::shared_ptr<const std::string> jpeg;
-  std::shared_ptr<const image::Image> image;  // what the JPEG encodes, for /frame.png
+  std::shared_ptr<const std::string> h264;    // one access unit, Annex B
+  bool key = false;                           // h264 is an IDR
+  std::shared_ptr<const image::Image> image;  // the picture, for /frame.png
   std::map<int, uint32_t> acks;               // client -> the newest ping this frame answers
   uint32_t number = 0;
 };
@@ -36,6 +40,7 @@ struct HubCounters {
   long frames_sent = 0, frames_skipped = 0;  // skipped: replaced in a slot before it was sent
   long messages = 0, refused = 0, rate_dropped = 0, inbox_dropped = 0;
   long clients_joined = 0, clients_refused = 0, http_requests = 0, http_refused = 0;
+  long key_requests = 0;  // IDRs asked for because an H.264 client lost a frame
 };
 
 class Hub {
@@ -45,6 +50,10 @@ class Hub {
   // Registers a client; its id, or 0 when max_clients are connected.
   int join(const std::shared_ptr<WsClient>& client);
   void leave(int id);
+  // A client's codec (every client starts with JPEG); H.264 asks for an IDR.
+  void setCodec(int id, Codec codec);
+  // An H.264 client lost a frame: the next frame is an IDR, and there is a next frame.
+  void requestKey();
   void closeAll();
 
   void frame(EncodedFrame frame);
@@ -55,6 +64,7 @@ class Hub {
   std::string statusJson();
   std::shared_ptr<const image::Image> lastImage() const { return last_ ? last_->image : nullptr; }
   int clients() const { return static_cast<int>(clients_.size()); }
+  int h264Clients() const { return state_.h264_clients; }
 
   SharedState& state() { return state_; }
   const ServeLimits& limits() const { return limits_; }
@@ -62,6 +72,8 @@ class Hub {
   int& httpConnections() { return http_connections_; }
 
  private:
+  void countCodecs();
+
   SharedState& state_;
   ServeLimits limits_;
   std::map<int, std::shared_ptr<WsClient>> clients_;

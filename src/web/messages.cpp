@@ -115,7 +115,7 @@ size_t fieldCount(char type) {
   switch (type) {
     case 'm': case 'w': case 'b': case 'k': return 3;
     case 'o': return 5;
-    case 't': case 'p': return 2;
+    case 't': case 'p': case 'c': return 2;
     case 'r': case 'e': return type == 'r' ? 4 : 3;
     default: return 0;
   }
@@ -147,6 +147,10 @@ Message parseMessage(std::string_view text) {
     case 'm': case 'w': case 'b': return pointer(type, f);
     case 'k': case 'o': case 't': return keyboard(type, f);
     case 'r': return resize(f);
+    case 'c':
+      if (f[1] == "jpeg") return CodecMessage{Codec::Jpeg};
+      if (f[1] == "h264") return CodecMessage{Codec::H264};
+      return refuse("unknown codec");
     case 'p': {
       long id = 0;
       if (!integer(f[1], id, 0, 0xFFFFFFFFL)) return refuse("bad ping id");

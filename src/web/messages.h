@@ -10,6 +10,7 @@
 //   r WIDTH HEIGHT SCALE     the canvas' size in device px and the device pixel ratio
 //   e KEY VALUE        an edit of the scene, as --set KEY=VALUE
 //   p ID               a ping: the server acknowledges ID with the first frame after it
+//   c CODEC            the frames this page wants: "jpeg" (the default) or "h264"
 // Anything else (another type, a missing or extra field, a number out of range, a message
 // over kMaxMessageBytes) is refused with a reason: the server logs it and drops it.
 #include <cstdint>
@@ -30,11 +31,16 @@ struct EditMessage {
 struct PingMessage {
   uint32_t id = 0;
 };
+// how a client's frames are encoded (ws_client.h: the frame header says which)
+enum class Codec { Jpeg, H264 };
+struct CodecMessage {
+  Codec codec = Codec::Jpeg;
+};
 struct Refused {
   std::string reason;
 };
 
-using Message = std::variant<viewer::InputEvent, EditMessage, PingMessage, Refused>;
+using Message = std::variant<viewer::InputEvent, EditMessage, PingMessage, CodecMessage, Refused>;
 
 // Parses one message; never throws.
 Message parseMessage(std::string_view text);

@@ -10,6 +10,7 @@
 #include <boost/beast/websocket.hpp>
 
 #include <algorithm>
+#include <cstdlib>
 #include <atomic>
 #include <chrono>
 #include <filesystem>
@@ -29,16 +30,19 @@ using Clock = std::chrono::steady_clock;
 
 double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
-// the ping a binary frame answers (header bytes 4..7), or -1 for a text message
+// the ping a binary frame answers (header bytes 4..7, ws_client.h), or -1 for a text message
 long frameAck(const beast::flat_buffer& b, bool binary) {
-  if (!binary || b.size() < 12) return -1;
+  if (!binary || b.size() < 16) return -1;
   const auto* p = static_cast<const unsigned char*>(b.data().data());
   return long(p[4]) | long(p[5]) << 8 | long(p[6]) << 16 | long(p[7]) << 24;
 }
 
 }  // namespace
 
-ServeBenchResult benchmarkServe(const std::string& scene, int width, int height, double seconds, int inputs) {
+ServeBenchResult benchmarkServe(const std::string& scene, int width, int height, double seconds, int inputs, Codec codec) {
+  ServeBenchResult r;
+  double load[1] = {0};
+  if (getloadavg(load, 1) == 1) r.load_before = load[0];
   // the server: any free port, paused, exports into a temporary directory
   const std::filesystem::path out = std::filesystem::temp_directory_path() / ("ambient_bench_serve_" + std::to_string(::getpid()));
   std::filesystem::create_directories(out);
@@ -67,6 +71,7 @@ ServeBenchResult benchmarkServe(const std::string& scene, int width, int height,
     ws.write(asio::buffer(m));
   };
   say("r " + std::to_string(width) + " " + std::to_string(height) + " 1");
+  say(codec == Codec::H264 ? "c h264" : "c jpeg");
   beast::flat_buffer buffer;
   const auto next = [&] {
     buffer.consume(buffer.size());
@@ -78,7 +83,6 @@ ServeBenchResult benchmarkServe(const std::string& scene, int width, int height,
 
   // latency: a key that toggles the Help panel (the picture changes), then a ping; the time
   // until a frame answers the ping
-  ServeBenchResult r;
   std::vector<double> latency;
   for (uint32_t id = 1; id <= static_cast<uint32_t>(inputs); ++id) {
     const auto t0 = Clock::now();
@@ -111,6 +115,7 @@ ServeBenchResult benchmarkServe(const std::string& scene, int width, int height,
     if (next()) {
       ++frames;
       bytes += double(buffer.size());
+      r.key_frames += static_cast<const unsigned char*>(buffer.data().data())[12] == 2;
     }
   }
   r.fps = frames / (msSince(t0) / 1000);

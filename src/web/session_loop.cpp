@@ -5,6 +5,7 @@
 #include <cstring>
 #include <thread>
 
+#include "output/h264_stream.h"
 #include "web/downloads.h"
 #include "web/jpeg.h"
 #include "web/json.h"
@@ -122,12 +123,23 @@ void runSessionLoop(viewer::Session& session, SharedState& state, const LoopOpti
 }
 
 void runEncoderLoop(SharedState& state, const LoopOptions& options, const Post& post) {
-  JpegEncoder encoder(options.jpeg_quality);
+  JpegEncoder jpeg(options.jpeg_quality);
+  output::H264StreamOptions stream_options;
+  stream_options.crf = options.h264_crf;
+  stream_options.preset = options.h264_preset;
+  output::H264Stream h264(stream_options);
   while (!state.stop) {
     std::optional<RawFrame> raw = state.to_encoder.wait(std::chrono::milliseconds(100));
     if (!raw) continue;
+    // each picture once per codec that some client wants (an IDR asked for is taken first)
     EncodedFrame f;
-    f.jpeg = std::make_shared<const std::string>(encoder.encode(*raw->image));
+    const bool idr = state.want_idr.exchange(false);
+    if (state.jpeg_clients > 0) f.jpeg = std::make_shared<const std::string>(jpeg.encode(*raw->image));
+    if (state.h264_clients > 0) {
+      output::H264Packet p = h264.encode(*raw->image, idr);
+      f.h264 = std::make_shared<const std::string>(std::move(p.bytes));
+      f.key = p.key;
+    }
     f.image = raw->image;
     f.acks = std::move(raw->acks);
     f.number = raw->number;

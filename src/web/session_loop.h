@@ -1,8 +1,8 @@
 #pragma once
 // The two threads behind the network: the session thread (it owns the viewer::Session and its
 // OSMesa context: applies the clients' messages, ticks, renders when the picture may have
-// changed, and hands a changed picture to the encoder) and the encoder thread (JPEG, then the
-// frame to the hub on the network thread). Neither blocks the network; the renderer never
+// changed, and hands a changed picture to the encoder) and the encoder thread (JPEG and/or
+// H.264, as the clients want, then the frame to the hub on the network thread). Neither blocks the network; the renderer never
 // waits for the encoder (the newest picture replaces one the encoder has not taken).
 #include <functional>
 #include <string>
@@ -19,6 +19,8 @@ struct LoopOptions {
   std::string out_dir;          // listed for downloads twice a second
   int jpeg_quality = 85;
   double max_fps = 60;          // frames a second the session renders at most
+  int h264_crf = 23;            // x264 CRF of the H.264 stream
+  std::string h264_preset = "superfast";
 };
 
 // Until state.stop: the session thread's loop. Throws what the session throws.

@@ -85,7 +85,9 @@ struct SharedState {
   Inbox inbox;
   LatestSlot<RawFrame> to_encoder;
   std::atomic<int> clients{0};
-  std::atomic<bool> render_now{false};  // a client joined: send it a fresh frame
+  std::atomic<bool> render_now{false};  // a client joined or changed codec: send a fresh frame
+  std::atomic<int> jpeg_clients{0}, h264_clients{0};  // the encoder makes what someone wants
+  std::atomic<bool> want_idr{false};  // an H.264 client joined or lost a frame: the next is an IDR
   std::atomic<bool> stop{false};
   std::mutex status_mutex;
   SessionStatus status;

@@ -68,6 +68,7 @@ void WsClient::handle(std::string_view text) {
   }
   Message m = parseMessage(text);
   if (const auto* r = std::get_if<Refused>(&m)) return refuse(r->reason, text);
+  if (const auto* c = std::get_if<CodecMessage>(&m)) return hub_.setCodec(id_, c->codec);
   if (!hub_.state().inbox.push(Inbound{id_, std::move(m)})) ++k.inbox_dropped;
 }
 
@@ -81,9 +82,41 @@ void WsClient::refuse(const std::string& why, std::string_view text) {
           (shown.empty() ? "" : ": \"" + shown + (text.size() > 40 ? "...\"" : "\"")));
 }
 
+void WsClient::setCodec(Codec codec) {
+  if (codec == codec_) return;
+  codec_ = codec;
+  frame_.take();
+  chain_.clear();
+  needs_key_ = true;
+}
+
 void WsClient::sendFrame(std::shared_ptr<const EncodedFrame> frame) {
   if (ended_) return;
+  if (codec_ == Codec::H264) return sendH264(std::move(frame));
+  if (!frame->jpeg) return;  // encoded before this client joined or changed codec
   if (frame_.put(std::move(frame))) ++hub_.counters().frames_skipped;
+  pump();
+}
+
+// every H.264 frame since the last IDR, in order; a full chain is dropped until the next IDR
+void WsClient::sendH264(std::shared_ptr<const EncodedFrame> frame) {
+  HubCounters& k = hub_.counters();
+  if (!frame->h264) return;
+  if (frame->key) {
+    k.frames_skipped += long(chain_.size());  // the IDR does not need them
+    chain_.clear();
+    needs_key_ = false;
+  } else if (needs_key_) {
+    ++k.frames_skipped;
+    return;
+  } else if (chain_.size() >= kMaxChain) {
+    k.frames_skipped += long(chain_.size()) + 1;
+    chain_.clear();
+    needs_key_ = true;
+    hub_.requestKey();
+    return;
+  }
+  chain_.push_back(std::move(frame));
   pump();
 }
 
@@ -105,19 +138,32 @@ void WsClient::pump() {
     ws_.async_write(asio::buffer(writing_text_), [self = shared_from_this()](beast::error_code ec, size_t) { self->onWrite(ec); });
     return;
   }
+  if (codec_ == Codec::H264) {
+    if (chain_.empty()) return;
+    auto next = std::move(chain_.front());
+    chain_.pop_front();
+    return writeFrame(std::move(next));
+  }
   auto next = frame_.take();
-  if (!next) return;
-  writing_frame_ = std::move(*next);
+  if (next) writeFrame(std::move(*next));
+}
+
+// the header, then the payload of this client's codec
+void WsClient::writeFrame(std::shared_ptr<const EncodedFrame> frame) {
+  writing_frame_ = std::move(frame);
   const EncodedFrame& f = *writing_frame_;
+  const bool h264 = codec_ == Codec::H264;
   const auto ack = f.acks.find(id_);
   const uint32_t ping = ack == f.acks.end() ? 0 : ack->second;
   const uint32_t words[2] = {f.number, ping};
+  header_.fill(0);
   for (int i = 0; i < 8; ++i) header_[i] = static_cast<uint8_t>(words[i / 4] >> (8 * (i % 4)));
   const int w = f.image ? f.image->width : 0, h = f.image ? f.image->height : 0;
   header_[8] = uint8_t(w), header_[9] = uint8_t(w >> 8), header_[10] = uint8_t(h), header_[11] = uint8_t(h >> 8);
+  header_[12] = h264 ? (f.key ? 2 : 1) : 0;
   writing_ = true;
   ws_.binary(true);
-  const std::array<asio::const_buffer, 2> buffers{asio::buffer(header_), asio::buffer(*f.jpeg)};
+  const std::array<asio::const_buffer, 2> buffers{asio::buffer(header_), asio::buffer(h264 ? *f.h264 : *f.jpeg)};
   ws_.async_write(buffers, [self = shared_from_this()](beast::error_code ec, size_t) {
     if (!ec) ++self->hub_.counters().frames_sent;
     self->onWrite(ec);

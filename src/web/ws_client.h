@@ -1,13 +1,18 @@
 #pragma once
 // WsClient: one page's WebSocket. Reads its input messages (text lines, messages.h) within the
-// size and rate limits and passes them to the session's inbox; writes it frames (binary: a
-// 12-byte header, then the JPEG) and notices (text, JSON) one at a time. Frames wait in a
-// single slot, so a client on a slow link gets the newest frame when its last write is done,
-// never a queue of stale ones. A bad message is logged and dropped; a broken connection, a
-// message over max_frame_bytes or a client silent past the idle timeout ends this client only.
+// size and rate limits and passes them to the session's inbox (a codec message to the hub);
+// writes it frames (binary: a 16-byte header, then a JPEG or an H.264 access unit) and notices
+// (text, JSON) one at a time. JPEG frames wait in a single slot, so a client on a slow link
+// gets the newest frame when its last write is done, never a queue of stale ones. H.264 frames
+// depend on the ones before, so they wait in order in a short chain; when it is full the chain
+// is dropped, and the client gets nothing until the next IDR (asked for at once). A bad message
+// is logged and dropped; a broken connection, a message over max_frame_bytes or a client
+// silent past the idle timeout ends this client only.
 //
 // Frame header (little-endian): uint32 frame number, uint32 the newest ping id of this client
-// that the frame answers (0: none), uint16 width, uint16 height (px).
+// that the frame answers (0: none), uint16 width, uint16 height (px, the picture: an H.264
+// stream's coded size is rounded up to even, the page crops), uint8 kind (0 JPEG, 1 H.264,
+// 2 H.264 IDR), three zero bytes.
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
@@ -32,13 +37,20 @@ class WsClient : public std::enable_shared_from_this<WsClient> {
   void sendText(std::string json);
   void close();
   void setId(int id) { id_ = id; }
+  void setCodec(Codec codec);
+  Codec codec() const { return codec_; }
+
+  static constexpr size_t kHeaderBytes = 16;
+  static constexpr size_t kMaxChain = 4;  // H.264 frames waiting for one client
 
  private:
   void read();
   void onRead(boost::beast::error_code ec, size_t bytes);
   void handle(std::string_view text);
   void refuse(const std::string& why, std::string_view text);
+  void sendH264(std::shared_ptr<const EncodedFrame> frame);
   void pump();
+  void writeFrame(std::shared_ptr<const EncodedFrame> frame);
   void onWrite(boost::beast::error_code ec);
   void end(const std::string& why);
 
@@ -46,11 +58,14 @@ class WsClient : public std::enable_shared_from_this<WsClient> {
   boost::beast::flat_buffer buffer_;
   Hub& hub_;
   int id_ = 0;
-  LatestSlot<std::shared_ptr<const EncodedFrame>> frame_;
+  Codec codec_ = Codec::Jpeg;
+  LatestSlot<std::shared_ptr<const EncodedFrame>> frame_;   // JPEG
+  std::deque<std::shared_ptr<const EncodedFrame>> chain_;   // H.264, oldest first
+  bool needs_key_ = true;                                   // H.264: wait for an IDR
   std::deque<std::string> texts_;
   std::shared_ptr<const EncodedFrame> writing_frame_;
   std::string writing_text_;
-  std::array<uint8_t, 12> header_{};
+  std::array<uint8_t, kHeaderBytes> header_{};
   bool writing_ = false, ended_ = false;
   RateLimit input_, log_budget_;
 };

@@ -18,3 +18,4 @@ endfunction()
 
 ambient_browser(page serve_page.mjs)
 ambient_browser(robustness serve_robustness.mjs)
+ambient_browser(h264 serve_h264.mjs)

@@ -1,6 +1,7 @@
-// Shared by the browser test and the robustness test: start `ambient serve` on a free port,
-// read its URL, fetch /status, and stop it by pid. Node's own modules only.
-import { spawn } from 'node:child_process';
+// Shared by the browser tests and the benchmark: start `ambient serve` on a free port, read its
+// URL, fetch /status, stop it by pid; open Debian's chromium; compare the canvas with the
+// session's frame. Node's own modules only (playwright-core is imported when asked for).
+import { execFileSync, spawn } from 'node:child_process';
 import fs from 'node:fs';
 
 export function fail(message) {
@@ -65,4 +66,68 @@ export function stopServer(server, signal = 'SIGTERM') {
 export function rssKb(pid) {
   const m = fs.readFileSync(`/proc/${pid}/status`, 'utf8').match(/VmRSS:\s+(\d+)/);
   return m ? Number(m[1]) : 0;
+}
+
+export const CHROMIUM = '/usr/bin/chromium';
+
+// playwright-core's chromium, or the process ends skipped (77) when it or Debian's chromium is
+// missing on a developer's machine; in CI (CI=true, where scripts/test installed them) it fails
+export async function loadChromium() {
+  const skip = (why) => {
+    console.log('skipped: ' + why);
+    process.exit(process.env.CI ? 1 : 77);
+  };
+  try {
+    const { chromium } = await import('playwright-core');
+    if (!fs.existsSync(CHROMIUM)) skip(CHROMIUM + ' is not installed');
+    return chromium;
+  } catch (e) {
+    skip('playwright-core is not installed (npm ci in tests/browser)');
+  }
+}
+
+// Debian's chromium, headless, at width x height CSS px (device scale 1), with a fresh profile
+// in `dir` (playwright passes it as --user-data-dir)
+export function launchChromium(chromium, dir, width, height) {
+  return chromium.launchPersistentContext(dir, {
+    executablePath: CHROMIUM, headless: true, viewport: { width, height }, deviceScaleFactor: 1,
+    args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
+           '--disable-component-update', '--disable-sync'],
+  });
+}
+
+// waits until the session's frames stop changing and the page shows the last one; returns
+// '' when settled, else what was seen (and leaves two session frames in `work` to compare)
+export async function waitSettled(server, page, work) {
+  let seen = '';
+  for (let i = 0; i < 40; i++) {
+    const a = await status(server);
+    await sleep(500);
+    const b = await status(server);
+    const shown = await page.evaluate(() => window.ambient.lastFrame);
+    if (a.last_frame === b.last_frame && shown === b.last_frame) return '';
+    seen = `frames ${a.last_frame} -> ${b.last_frame}, shown ${shown}, t ${b.t}, playing ${b.playing}, ` +
+           `complete ${b.complete}, generation ${b.generation}`;
+  }
+  for (const name of ['unsettled_a', 'unsettled_b']) {
+    const f = await fetch(server.base + '/frame.png');
+    fs.writeFileSync(`${work}/${name}.png`, Buffer.from(await f.arrayBuffer()));
+    await sleep(500);
+  }
+  return seen + ` (${work}/unsettled_a.png, unsettled_b.png)`;
+}
+
+// the page's canvas against the session's /frame.png with `ambient compare` (NAME_session.png,
+// NAME_canvas.png, NAME_diff.png in `work`); '' when they match, else compare's output
+export async function compareCanvas(ambient, server, page, work, name, maxAbs, maxFraction) {
+  const png = await fetch(server.base + '/frame.png');
+  fs.writeFileSync(`${work}/${name}_session.png`, Buffer.from(await png.arrayBuffer()));
+  await page.locator('#view').screenshot({ path: `${work}/${name}_canvas.png` });
+  try {
+    execFileSync(ambient, ['compare', `${work}/${name}_session.png`, `${work}/${name}_canvas.png`, '--max-abs', String(maxAbs),
+                           '--max-fraction', String(maxFraction), '--diff', `${work}/${name}_diff.png`], { stdio: 'pipe' });
+    return '';
+  } catch (e) {
+    return String(e.stdout || '') + String(e.stderr || '') || String(e);
+  }
 }

@@ -4,14 +4,16 @@
 //   - input to its frame: a key that toggles the Help panel, sent through the page's own key
 //     handler, then a ping; the time until the page has drawn the frame that answers the ping
 //     (median and 95th percentile of INPUTS);
-//   - frames/s: frames drawn on the canvas in SECONDS of playing.
-// Usage: node serve_bench.mjs AMBIENT SCENE WORK_DIR [WIDTH HEIGHT SECONDS INPUTS]
+//   - frames/s: frames drawn on the canvas in SECONDS of playing, and kB a frame received;
+// with the page's CODEC (jpeg, h264 or auto: ?codec= of the page).
+// Usage: node serve_bench.mjs AMBIENT SCENE WORK_DIR [WIDTH HEIGHT SECONDS INPUTS CODEC]
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
-import { fail, sleep, startServer, waitStatus, stopServer } from './lib.mjs';
+import { fail, launchChromium, sleep, startServer, waitStatus, stopServer } from './lib.mjs';
 
-const [ambientArg, sceneArg, work, width = '1280', height = '720', seconds = '10', inputs = '40'] = process.argv.slice(2);
+const [ambientArg, sceneArg, work, width = '1280', height = '720', seconds = '10', inputs = '40', codec = 'jpeg'] =
+  process.argv.slice(2);
 // the server runs in a directory of its own: paths from here
 const ambient = path.resolve(ambientArg), scene = path.resolve(sceneArg);
 const W = Number(width), H = Number(height);
@@ -30,13 +32,23 @@ const loadBefore = load();
 const server = await startServer(ambient, scene, work + '/serve', ['--paused', '--out', work + '/out']);
 let browser = null;
 try {
-  browser = await chromium.launchPersistentContext(work + '/chromium-profile', {
-    executablePath: '/usr/bin/chromium', headless: true, viewport: { width: W, height: H }, deviceScaleFactor: 1,
-    args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
-           '--disable-component-update', '--disable-sync'],
-  });
+  browser = await launchChromium(chromium, work + '/chromium-profile', W, H);
   const page = await browser.newPage();
-  await page.goto(server.url);
+  const url = new URL(server.url);
+  url.searchParams.set('codec', codec);
+  // bytes of the frames the page receives (binary WebSocket messages)
+  await page.addInitScript(() => {
+    window.frameBytes = 0;
+    window.frameMessages = 0;
+    const Real = window.WebSocket;
+    window.WebSocket = class extends Real {
+      constructor(...a) {
+        super(...a);
+        this.addEventListener('message', (e) => { if (typeof e.data !== 'string') window.frameBytes += e.data.byteLength, window.frameMessages++; });
+      }
+    };
+  });
+  await page.goto(url.href);
   await page.waitForFunction((w) => window.ambient && window.ambient.width === w, W, { timeout: 60000 });
   await waitStatus(server, (s) => s.complete, 60000);
   await sleep(1000);
@@ -66,13 +78,17 @@ try {
   await page.evaluate(() => document.getElementById('view').dispatchEvent(new KeyboardEvent('keyup', { key: ' ', bubbles: true })));
   await waitStatus(server, (s) => s.playing, 10000);
   await sleep(1000);
-  const fps = await page.evaluate(async (s) => {
-    const f0 = window.ambient.frames, t0 = performance.now();
+  const { fps, kB, keys, used } = await page.evaluate(async (s) => {
+    const a = window.ambient, f0 = a.frames, b0 = window.frameBytes, m0 = window.frameMessages, k0 = a.keyFrames;
+    const t0 = performance.now();
     await new Promise((r) => setTimeout(r, s * 1000));
-    return (window.ambient.frames - f0) / ((performance.now() - t0) / 1000);
+    const m = window.frameMessages - m0;
+    return { fps: (a.frames - f0) / ((performance.now() - t0) / 1000), kB: m ? (window.frameBytes - b0) / m / 1024 : 0,
+             keys: a.keyFrames - k0, used: a.codec };
   }, Number(seconds));
 
-  console.log(`serve (page): ${scene.split('/').pop()} ${W}x${H}, chromium: ${fps.toFixed(1)} frames/s drawn; ` +
+  console.log(`serve (page): ${scene.split('/').pop()} ${W}x${H}, chromium, ${used}` +
+              (used === 'h264' ? ` (${keys} IDRs)` : '') + `: ${fps.toFixed(1)} frames/s drawn, ${kB.toFixed(1)} kB a frame received; ` +
               `input to its frame: median ${median.toFixed(0)} ms, p95 ${p95.toFixed(0)} ms ` +
               `(its message arrived after ${arrived[Math.floor(arrived.length / 2)].toFixed(0)} ms median) ` +
               `(${ms.length} inputs, ${byFrame} answered by a frame${byFrame < ms.length ? ', the others by an ack: ' +

@@ -4,25 +4,10 @@
 // the JPEG tolerance; closing the tab leaves no client behind; SIGTERM stops the server within
 // a second. Usage: node serve_page.mjs AMBIENT SOURCE_DIR WORK_DIR [SCREENSHOT.png]
 import fs from 'node:fs';
-import { execFileSync } from 'node:child_process';
-import { fail, ok, sleep, startServer, status, waitStatus, stopServer } from './lib.mjs';
+import { compareCanvas, fail, launchChromium, loadChromium, ok, startServer, status, waitSettled, waitStatus, stopServer } from './lib.mjs';
 
 const [ambient, src, work, screenshotOut] = process.argv.slice(2);
-const CHROMIUM = '/usr/bin/chromium';
-// missing parts skip the test on a developer's machine, but fail it in CI (CI=true), where
-// scripts/test installed them and a skip would hide a broken install
-const SKIP = process.env.CI ? 1 : 77;
-let chromium;
-try {
-  ({ chromium } = await import('playwright-core'));
-} catch (e) {
-  console.log('skipped: playwright-core is not installed (npm ci in tests/browser)');
-  process.exit(SKIP);
-}
-if (!fs.existsSync(CHROMIUM)) {
-  console.log('skipped: ' + CHROMIUM + ' is not installed');
-  process.exit(SKIP);
-}
+const chromium = await loadChromium();
 fs.rmSync(work, { recursive: true, force: true });
 fs.mkdirSync(work, { recursive: true });
 
@@ -34,12 +19,7 @@ const MAX_ABS = 48, MAX_FRACTION = 0.001;
 const server = await startServer(ambient, src + '/scenes/beanie_passive.toml', work, ['--paused', '--out', work + '/out']);
 let browser = null;
 try {
-  // a fresh profile (playwright passes it as --user-data-dir)
-  browser = await chromium.launchPersistentContext(work + '/chromium-profile', {
-    executablePath: CHROMIUM, headless: true, viewport: { width: 1024, height: 600 }, deviceScaleFactor: 1,
-    args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
-           '--disable-component-update', '--disable-sync'],
-  });
+  browser = await launchChromium(chromium, work + '/chromium-profile', 1024, 600);
   const page = await browser.newPage();
   await page.goto(server.url);
   await page.waitForFunction(() => window.ambient && window.ambient.frames > 0, null, { timeout: 30000 });
@@ -90,37 +70,13 @@ try {
     await page.keyboard.press('Space');
   }
   s = await waitStatus(server, (st) => !st.playing && st.complete, 60000);
-  let settled = false, seen = '';
-  for (let i = 0; i < 40 && !settled; i++) {
-    const a = await status(server);
-    await sleep(500);
-    const b = await status(server);
-    const shown = await page.evaluate(() => window.ambient.lastFrame);
-    settled = a.last_frame === b.last_frame && shown === b.last_frame;
-    seen = `frames ${a.last_frame} -> ${b.last_frame}, shown ${shown}, t ${b.t}, playing ${b.playing}, ` +
-           `complete ${b.complete}, generation ${b.generation}`;
-  }
-  if (!settled) {
-    // two frames of the session half a second apart, to see what keeps changing
-    for (const name of ['unsettled_a', 'unsettled_b']) {
-      const f = await fetch(server.base + '/frame.png');
-      fs.writeFileSync(`${work}/${name}.png`, Buffer.from(await f.arrayBuffer()));
-      await sleep(500);
-    }
-    fail('the frames never settled after pausing: ' + seen + ` (${work}/unsettled_a.png, unsettled_b.png)`);
-  }
-  const png = await fetch(server.base + '/frame.png');
-  fs.writeFileSync(work + '/session_frame.png', Buffer.from(await png.arrayBuffer()));
-  await page.locator('#view').screenshot({ path: work + '/canvas.png' });
+  const unsettled = await waitSettled(server, page, work);
+  if (unsettled) fail('the frames never settled after pausing: ' + unsettled);
   await page.screenshot({ path: work + '/page.png' });
   if (screenshotOut) fs.copyFileSync(work + '/page.png', screenshotOut);
-  try {
-    execFileSync(ambient, ['compare', work + '/session_frame.png', work + '/canvas.png', '--max-abs', String(MAX_ABS),
-                           '--max-fraction', String(MAX_FRACTION), '--diff', work + '/canvas_diff.png'], { stdio: 'pipe' });
-    ok(`the canvas matches the session's frame (JPEG tolerance: ${MAX_ABS} levels, ${MAX_FRACTION * 100} % of pixels)`);
-  } catch (e) {
-    fail('the canvas differs from the session frame: ' + (e.stdout || '') + (e.stderr || ''));
-  }
+  const differs = await compareCanvas(ambient, server, page, work, 'jpeg', MAX_ABS, MAX_FRACTION);
+  if (!differs) ok(`the canvas matches the session's frame (JPEG tolerance: ${MAX_ABS} levels, ${MAX_FRACTION * 100} % of pixels)`);
+  else fail('the canvas differs from the session frame: ' + differs);
 
   // closing the tab: the server forgets the client
   await page.close();

@@ -32,6 +32,7 @@ inline void parseServeMessage(const uint8_t* data, size_t size) {
   const web::Message m = web::parseMessage(text);
   if (const auto* e = std::get_if<viewer::InputEvent>(&m)) checkEvent(*e);
   if (const auto* edit = std::get_if<web::EditMessage>(&m)) require(!edit->key.empty() && !edit->value.empty() && edit->value.size() <= 1024);
+  if (std::holds_alternative<web::CodecMessage>(m)) require(text == "c jpeg" || text == "c h264");
   if (std::get_if<web::Refused>(&m) == nullptr) require(size <= web::kMaxMessageBytes);
 }
 

@@ -62,6 +62,19 @@ TEST(ServeMessages, EditsKeepTheirValueAndPingsTheirId) {
   EXPECT_EQ(std::get<web::PingMessage>(p).id, 4294967295u);
 }
 
+TEST(ServeMessages, CodecsAreJpegOrH264Exactly) {
+  const web::Message h = parseMessage("c h264");
+  ASSERT_TRUE(std::holds_alternative<web::CodecMessage>(h));
+  EXPECT_EQ(std::get<web::CodecMessage>(h).codec, web::Codec::H264);
+  const web::Message j = parseMessage("c jpeg");
+  ASSERT_TRUE(std::holds_alternative<web::CodecMessage>(j));
+  EXPECT_EQ(std::get<web::CodecMessage>(j).codec, web::Codec::Jpeg);
+  for (const char* bad : {"c", "c ", "c H264", "c h265", "c jpeg ", "c jpeg 1", "c vp9", "c auto"})
+    EXPECT_NE(refusal(bad), "") << "accepted: '" << bad << "'";
+  EXPECT_EQ(refusal("c h265"), "unknown codec");
+  EXPECT_EQ(refusal("c jpeg 1"), "expected 1 fields");
+}
+
 TEST(ServeMessages, EveryKeyNameRoundTrips) {
   for (int i = 0; i < static_cast<int>(viewer::Key::Count); ++i) {
     const auto k = static_cast<viewer::Key>(i);

@@ -1,6 +1,7 @@
 // ambient serve's page: shows the session's frames on a canvas at the viewport's size times
 // the device pixel ratio, and sends the mouse, wheel, keys and text back as one-line messages
-// (src/web/messages.h). No build step, no library.
+// (src/web/messages.h). Frames come as JPEG or, where the browser decodes it with WebCodecs,
+// as an H.264 stream (?codec=jpeg|h264|auto, default auto). No build step, no library.
 'use strict';
 (() => {
   const canvas = document.getElementById('view');
@@ -11,7 +12,9 @@
   const withToken = (path) => token ? path + (path.includes('?') ? '&' : '?') + 'token=' + encodeURIComponent(token) : path;
 
   // what tests and the benchmark read (window.ambient)
-  const stats = { frames: 0, lastFrame: 0, width: 0, height: 0, ack: 0, connected: false, client: 0, files: [] };
+  // (codec: 'jpeg' or 'h264', the frames in use; videoFrames: those VideoDecoder gave)
+  const stats = { frames: 0, lastFrame: 0, width: 0, height: 0, ack: 0, connected: false, client: 0, files: [],
+                  codec: '', videoFrames: 0, keyFrames: 0, fallback: '' };
   window.ambient = stats;
 
   // pings waiting for their answer: a frame drawn on the canvas, or an ack when the picture
@@ -40,24 +43,102 @@
   }
   window.addEventListener('resize', resize);
 
-  // --- frames: 12-byte header (frame number, ping answered, width, height), then the JPEG
+  // --- frames: 16-byte header (frame number, ping answered, width, height, kind: 0 JPEG,
+  // 1 H.264, 2 H.264 IDR; src/web/ws_client.h), then the JPEG or the H.264 access unit
+  function frame(buffer, arrived = performance.now()) {
+    const head = new DataView(buffer, 0, 16);
+    const f = { number: head.getUint32(0, true), ack: head.getUint32(4, true), w: head.getUint16(8, true),
+                h: head.getUint16(10, true), kind: head.getUint8(12), arrived };
+    if (f.kind === 0) jpeg(buffer, f);
+    else if (stats.codec === 'h264') h264(new Uint8Array(buffer, 16), f);
+  }
+  // a picture on the canvas: its size, the counts, the pings it answers
+  function drawn(image, f, sw, sh) {
+    if (canvas.width !== f.w || canvas.height !== f.h) { canvas.width = f.w; canvas.height = f.h; }
+    ctx.drawImage(image, 0, 0, sw, sh, 0, 0, sw, sh);
+    stats.frames++; stats.lastFrame = f.number; stats.width = f.w; stats.height = f.h;
+    answer(f.ack, 'frame', f.arrived);
+  }
+
+  // JPEG: decoded one at a time, the newest waiting wins
   let decoding = false, pending = null;
-  function show(buffer, arrived = performance.now()) {
-    if (decoding) { pending = { buffer, arrived }; return; }  // newest wins here too
+  function jpeg(buffer, f) {
+    if (decoding) { pending = { buffer, f }; return; }
     decoding = true;
-    const head = new DataView(buffer, 0, 12);
-    const number = head.getUint32(0, true), ack = head.getUint32(4, true);
-    const w = head.getUint16(8, true), h = head.getUint16(10, true);
-    createImageBitmap(new Blob([new Uint8Array(buffer, 12)], { type: 'image/jpeg' })).then((bitmap) => {
-      if (canvas.width !== w || canvas.height !== h) { canvas.width = w; canvas.height = h; }
-      ctx.drawImage(bitmap, 0, 0);
+    createImageBitmap(new Blob([new Uint8Array(buffer, 16)], { type: 'image/jpeg' })).then((bitmap) => {
+      drawn(bitmap, f, f.w, f.h);
       bitmap.close();
-      stats.frames++; stats.lastFrame = number; stats.width = w; stats.height = h;
-      answer(ack, 'frame', arrived);
     }).catch(() => {}).finally(() => {
       decoding = false;
-      if (pending) { const p = pending; pending = null; show(p.buffer, p.arrived); }
+      if (pending) { const p = pending; pending = null; jpeg(p.buffer, p.f); }
     });
+  }
+
+  // H.264: every frame in order through one VideoDecoder (annexb: no description), configured
+  // at each IDR from its SPS; the server sends nothing it could not decode (a lost frame means
+  // a wait for the next IDR there). A decoder error falls back to JPEG.
+  let decoder = null, decoderCodec = '';
+  const inFlight = new Map();  // frame number (the chunk's timestamp) -> its header
+  function h264(data, f) {
+    if (f.kind === 2) {
+      stats.keyFrames++;
+      const codec = spsCodec(data);
+      if (codec && (!decoder || codec !== decoderCodec)) configure(codec);
+    }
+    if (!decoder || decoder.state !== 'configured') return;  // waits for an IDR
+    inFlight.set(f.number, f);
+    decoder.decode(new EncodedVideoChunk({ type: f.kind === 2 ? 'key' : 'delta', timestamp: f.number, data }));
+  }
+  function configure(codec) {
+    if (decoder && decoder.state !== 'closed') decoder.close();
+    decoderCodec = codec;
+    decoder = new VideoDecoder({
+      output: (vf) => {
+        const f = inFlight.get(vf.timestamp);
+        inFlight.delete(vf.timestamp);
+        // the stream's size is even: the picture is its top-left corner
+        if (f && stats.codec === 'h264') { stats.videoFrames++; drawn(vf, f, f.w, f.h); }
+        vf.close();
+      },
+      error: (e) => fallback('VideoDecoder: ' + e.message),
+    });
+    try {
+      decoder.configure({ codec, optimizeForLatency: true, hardwareAcceleration: 'no-preference' });
+    } catch (e) {
+      fallback('VideoDecoder.configure: ' + e.message);
+    }
+  }
+  // 'avc1.PPCCLL' from the first SPS (NAL type 7) of an access unit: profile, constraints, level
+  function spsCodec(d) {
+    const hex = (b) => b.toString(16).padStart(2, '0');
+    for (let i = 0; i + 6 < d.length; i++) {
+      if (d[i] === 0 && d[i + 1] === 0 && d[i + 2] === 1 && (d[i + 3] & 31) === 7)
+        return 'avc1.' + hex(d[i + 4]) + hex(d[i + 5]) + hex(d[i + 6]);
+    }
+    return '';
+  }
+  function fallback(why) {
+    if (stats.codec !== 'h264') return;
+    stats.codec = 'jpeg';
+    stats.fallback = why;
+    console.warn('ambient: H.264 failed, frames as JPEG from now on (' + why + ')');
+    if (decoder && decoder.state !== 'closed') decoder.close();
+    decoder = null;
+    inFlight.clear();
+    send('c jpeg');
+  }
+
+  // the codec this page asks for: H.264 where WebCodecs decodes the stream's profile (x264's
+  // superfast preset codes High profile), else JPEG; ?codec=h264 skips the check
+  async function chooseCodec() {
+    const wanted = (new URLSearchParams(location.search).get('codec') || 'auto').toLowerCase();
+    if (wanted === 'jpeg' || typeof VideoDecoder === 'undefined') return 'jpeg';
+    if (wanted === 'h264') return 'h264';
+    try {
+      return (await VideoDecoder.isConfigSupported({ codec: 'avc1.640028', optimizeForLatency: true })).supported ? 'h264' : 'jpeg';
+    } catch (e) {
+      return 'jpeg';
+    }
   }
 
   function notice(json) {
@@ -143,8 +224,13 @@
                 location.pathname.replace(/[^/]*$/, '') + withToken('ws');
     ws = new WebSocket(url);
     ws.binaryType = 'arraybuffer';
-    ws.onopen = () => { stats.connected = true; stateEl.textContent = 'connected'; sentSize = ''; resize(); };
-    ws.onmessage = (e) => (typeof e.data === 'string' ? notice(e.data) : show(e.data));
+    ws.onopen = () => {
+      stats.connected = true; stateEl.textContent = 'connected'; sentSize = ''; resize();
+      if (decoder && decoder.state !== 'closed') decoder.close();
+      decoder = null;  // a new connection starts with an IDR
+      send('c ' + stats.codec);
+    };
+    ws.onmessage = (e) => (typeof e.data === 'string' ? notice(e.data) : frame(e.data));
     ws.onclose = (e) => {
       stats.connected = false;
       stateEl.textContent = 'disconnected' + (e.reason ? ' (' + e.reason + ')' : '') + '; reconnecting…';
@@ -161,7 +247,7 @@
     return new Promise((resolve) => waiting.push({ id, t0, resolve }));
   };
   window.ambient.send = send;
-  connect();
+  chooseCodec().then((codec) => { stats.codec = codec; connect(); });
   canvas.focus();
   setInterval(() => { stateEl.hidden = stats.connected; }, 2000);
 })();
