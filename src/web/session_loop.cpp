@@ -127,16 +127,18 @@ void runEncoderLoop(SharedState& state, const LoopOptions& options, const Post& 
   output::H264StreamOptions stream_options;
   stream_options.crf = options.h264_crf;
   stream_options.preset = options.h264_preset;
-  output::H264Stream h264(stream_options);
+  std::optional<output::H264Stream> h264;  // open while some client wants H.264 (x264 is tens of MB)
   while (!state.stop) {
     std::optional<RawFrame> raw = state.to_encoder.wait(std::chrono::milliseconds(100));
+    if (state.h264_clients == 0) h264.reset();
     if (!raw) continue;
     // each picture once per codec that some client wants (an IDR asked for is taken first)
     EncodedFrame f;
     const bool idr = state.want_idr.exchange(false);
     if (state.jpeg_clients > 0) f.jpeg = std::make_shared<const std::string>(jpeg.encode(*raw->image));
     if (state.h264_clients > 0) {
-      output::H264Packet p = h264.encode(*raw->image, idr);
+      if (!h264) h264.emplace(stream_options);
+      output::H264Packet p = h264->encode(*raw->image, idr);
       f.h264 = std::make_shared<const std::string>(std::move(p.bytes));
       f.key = p.key;
     }

@@ -86,37 +86,21 @@ void WsClient::setCodec(Codec codec) {
   if (codec == codec_) return;
   codec_ = codec;
   frame_.take();
-  chain_.clear();
-  needs_key_ = true;
+  chain_.reset();
 }
 
 void WsClient::sendFrame(std::shared_ptr<const EncodedFrame> frame) {
   if (ended_) return;
-  if (codec_ == Codec::H264) return sendH264(std::move(frame));
-  if (!frame->jpeg) return;  // encoded before this client joined or changed codec
-  if (frame_.put(std::move(frame))) ++hub_.counters().frames_skipped;
-  pump();
-}
-
-// every H.264 frame since the last IDR, in order; a full chain is dropped until the next IDR
-void WsClient::sendH264(std::shared_ptr<const EncodedFrame> frame) {
   HubCounters& k = hub_.counters();
-  if (!frame->h264) return;
-  if (frame->key) {
-    k.frames_skipped += long(chain_.size());  // the IDR does not need them
-    chain_.clear();
-    needs_key_ = false;
-  } else if (needs_key_) {
-    ++k.frames_skipped;
-    return;
-  } else if (chain_.size() >= kMaxChain) {
-    k.frames_skipped += long(chain_.size()) + 1;
-    chain_.clear();
-    needs_key_ = true;
-    hub_.requestKey();
-    return;
+  if (codec_ == Codec::H264) {
+    if (!frame->h264) return;  // encoded before this client changed codec
+    const FrameChain::Put r = chain_.put(std::move(frame));
+    k.frames_skipped += r.dropped;
+    if (r.want_key) hub_.requestKey();
+  } else {
+    if (!frame->jpeg) return;  // encoded before this client joined or changed codec
+    if (frame_.put(std::move(frame))) ++k.frames_skipped;
   }
-  chain_.push_back(std::move(frame));
   pump();
 }
 
@@ -139,13 +123,10 @@ void WsClient::pump() {
     return;
   }
   if (codec_ == Codec::H264) {
-    if (chain_.empty()) return;
-    auto next = std::move(chain_.front());
-    chain_.pop_front();
-    return writeFrame(std::move(next));
+    if (auto next = chain_.take()) writeFrame(std::move(next));
+    return;
   }
-  auto next = frame_.take();
-  if (next) writeFrame(std::move(*next));
+  if (auto next = frame_.take()) writeFrame(std::move(*next));
 }
 
 // the header, then the payload of this client's codec

@@ -4,8 +4,9 @@
 // writes it frames (binary: a 16-byte header, then a JPEG or an H.264 access unit) and notices
 // (text, JSON) one at a time. JPEG frames wait in a single slot, so a client on a slow link
 // gets the newest frame when its last write is done, never a queue of stale ones. H.264 frames
-// depend on the ones before, so they wait in order in a short chain; when it is full the chain
-// is dropped, and the client gets nothing until the next IDR (asked for at once). A bad message
+// depend on the ones before, so they wait in order in a short chain (frame_chain.h); when it is
+// full the chain is dropped, and the client gets nothing until the next IDR (asked for at
+// once). A bad message
 // is logged and dropped; a broken connection, a message over max_frame_bytes or a client
 // silent past the idle timeout ends this client only.
 //
@@ -22,6 +23,7 @@
 #include <memory>
 #include <string>
 
+#include "web/frame_chain.h"
 #include "web/hub.h"
 #include "web/latest_slot.h"
 #include "web/rate_limit.h"
@@ -48,7 +50,6 @@ class WsClient : public std::enable_shared_from_this<WsClient> {
   void onRead(boost::beast::error_code ec, size_t bytes);
   void handle(std::string_view text);
   void refuse(const std::string& why, std::string_view text);
-  void sendH264(std::shared_ptr<const EncodedFrame> frame);
   void pump();
   void writeFrame(std::shared_ptr<const EncodedFrame> frame);
   void onWrite(boost::beast::error_code ec);
@@ -60,8 +61,7 @@ class WsClient : public std::enable_shared_from_this<WsClient> {
   int id_ = 0;
   Codec codec_ = Codec::Jpeg;
   LatestSlot<std::shared_ptr<const EncodedFrame>> frame_;   // JPEG
-  std::deque<std::shared_ptr<const EncodedFrame>> chain_;   // H.264, oldest first
-  bool needs_key_ = true;                                   // H.264: wait for an IDR
+  FrameChain chain_{kMaxChain};                             // H.264
   std::deque<std::string> texts_;
   std::shared_ptr<const EncodedFrame> writing_frame_;
   std::string writing_text_;

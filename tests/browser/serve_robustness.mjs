@@ -1,8 +1,8 @@
 // `ambient serve` under abuse, from raw sockets: garbage bytes, oversized HTTP, truncated and
 // huge WebSocket messages, unknown and binary messages, a flood of input events, many connects
-// and disconnects, more clients than allowed. After each the server is up and answers; at the
-// end its memory is about where it started, nothing was written outside its output directory,
-// and a fresh client still gets frames. A non-local bind (127.0.0.2) without the token refuses
+// and disconnects, more clients than allowed, an H.264 client that stops reading. After each
+// the server is up and answers; at the end its memory is about where it started, nothing was
+// written outside its output directory, and a fresh client still gets frames. A non-local bind (127.0.0.2) without the token refuses
 // the page and the socket (403); SIGINT stops it within a second.
 // Usage: node serve_robustness.mjs AMBIENT SOURCE_DIR WORK_DIR
 import fs from 'node:fs';
@@ -41,7 +41,7 @@ async function responsive(server, what) {
   return null;
 }
 
-// a client that waits for its first binary frame (the JPEG after a 12-byte header)
+// a client that waits for its first binary frame (the JPEG after a 16-byte header)
 async function getsAFrame(port, ms = 10000) {
   const c = await wsConnect(port);
   if (c.status !== 101) return false;
@@ -50,7 +50,7 @@ async function getsAFrame(port, ms = 10000) {
   while (Date.now() - t0 < ms && !c.messages.some((m) => m.opcode === 2)) await sleep(50);
   const f = c.messages.find((m) => m.opcode === 2);
   c.socket.destroy();
-  return f && f.data[12] === 0xff && f.data[13] === 0xd8;  // JPEG's SOI marker
+  return f && f.data[12] === 0 && f.data[16] === 0xff && f.data[17] === 0xd8;  // kind JPEG, its SOI marker
 }
 
 const server = await startServer(ambient, scene, cwd, ['--out', out]);
@@ -143,6 +143,27 @@ try {
   const s = await waitStatus(server, (st) => st.clients === 0, 10000);
   if (s.clients === 0) ok('every vanished client was cleaned up (0 clients)');
   else fail(`${s.clients} clients left after all disconnected`);
+
+  // an H.264 client that stops reading while the picture keeps changing (the Help panel on and
+  // off): its chain fills and is dropped, and an IDR is asked for; reading again, it gets an
+  // IDR after what was already on its way
+  const slow = await wsConnect(port);
+  slow.socket.write(text('r 640 360 1'));
+  slow.socket.write(text('c h264'));
+  await sleep(500);
+  slow.socket.pause();
+  const toggle = setInterval(() => { slow.socket.write(text('k H 1')); slow.socket.write(text('k H 0')); }, 40);
+  let st = await waitStatus(server, (x) => x.key_requests > 0, 30000);
+  clearInterval(toggle);
+  const seen = slow.messages.length;
+  slow.socket.resume();
+  await sleep(3000);
+  const kinds = slow.messages.slice(seen).filter((m) => m.opcode === 2).map((m) => m.data[12]);
+  if (st.key_requests > 0 && kinds.includes(2)) ok(`a stalled H.264 client: ${st.key_requests} IDR asked for, an IDR among the ${kinds.length} frames after`);
+  else fail(`a stalled H.264 client: ${st.key_requests} IDRs asked for, frame kinds after it read again: ${kinds.join(' ')}`);
+  slow.socket.destroy();
+  st = await waitStatus(server, (x) => x.h264_clients === 0, 10000);
+  if (st.h264_clients !== 0) fail(`${st.h264_clients} H.264 clients after it left`);
 
   // still serving, memory flat, nothing outside the output directory
   if (await getsAFrame(port)) ok('after all that a fresh client gets frames');
