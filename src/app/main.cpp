@@ -108,6 +108,8 @@ CLI::App* addServe(CLI::App& app, ServeArgs& a) {
   c->footer("Open the printed URL in a browser; from another machine through an SSH tunnel:\n"
             "  ssh -L 8080:localhost:8080 cluster-node   (then open http://127.0.0.1:8080/)\n"
             "Every connected page sees and drives the same session (at most 8 at once).\n"
+            "Frames are H.264 where the browser decodes it with WebCodecs, else JPEG; the page's\n"
+            "?codec=jpeg|h264|auto chooses (default auto).\n"
             "Ctrl-C stops the server. Keys and mouse, as in the window:\n" + viewer::controlsHelp(false));
   return c;
 }

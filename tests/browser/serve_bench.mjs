@@ -78,17 +78,18 @@ try {
   await page.evaluate(() => document.getElementById('view').dispatchEvent(new KeyboardEvent('keyup', { key: ' ', bubbles: true })));
   await waitStatus(server, (s) => s.playing, 10000);
   await sleep(1000);
-  const { fps, kB, keys, used } = await page.evaluate(async (s) => {
+  const { fps, received, kB, keys, used } = await page.evaluate(async (s) => {
     const a = window.ambient, f0 = a.frames, b0 = window.frameBytes, m0 = window.frameMessages, k0 = a.keyFrames;
     const t0 = performance.now();
     await new Promise((r) => setTimeout(r, s * 1000));
     const m = window.frameMessages - m0;
-    return { fps: (a.frames - f0) / ((performance.now() - t0) / 1000), kB: m ? (window.frameBytes - b0) / m / 1024 : 0,
+    const s1 = (performance.now() - t0) / 1000;
+    return { fps: (a.frames - f0) / s1, received: m / s1, kB: m ? (window.frameBytes - b0) / m / 1024 : 0,
              keys: a.keyFrames - k0, used: a.codec };
   }, Number(seconds));
 
   console.log(`serve (page): ${scene.split('/').pop()} ${W}x${H}, chromium, ${used}` +
-              (used === 'h264' ? ` (${keys} IDRs)` : '') + `: ${fps.toFixed(1)} frames/s drawn, ${kB.toFixed(1)} kB a frame received; ` +
+              (used === 'h264' ? ` (${keys} IDRs)` : '') + `: ${fps.toFixed(1)} frames/s drawn of ${received.toFixed(1)} received, ${kB.toFixed(1)} kB a frame; ` +
               `input to its frame: median ${median.toFixed(0)} ms, p95 ${p95.toFixed(0)} ms ` +
               `(its message arrived after ${arrived[Math.floor(arrived.length / 2)].toFixed(0)} ms median) ` +
               `(${ms.length} inputs, ${byFrame} answered by a frame${byFrame < ms.length ? ', the others by an ack: ' +
