@@ -62,10 +62,9 @@ void drawHelpPanel(Session& session) {
   PanelsShown& shown = session.panels();
   if (!shown.help) return;
   const ImVec2 d = ImGui::GetIO().DisplaySize;
-  const float s = ImGui::GetFontSize() / 15;
   ImGui::SetNextWindowPos(ImVec2(d.x * 0.5f, d.y * 0.4f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
-  ImGui::SetNextWindowSize(ImVec2(440 * s, 0));
-  if (ImGui::Begin("Help", &shown.help, ImGuiWindowFlags_NoCollapse)) {
+  // as wide as its longest row (a fixed width cut the long ones off)
+  if (ImGui::Begin("Help", &shown.help, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_AlwaysAutoResize)) {
     if (ImGui::BeginTable("keys", 2)) {
       for (const Control& c : kControls) {
         if (!listed(c, session.escQuits())) continue;
