@@ -119,7 +119,7 @@ bool UiContext::wantsMouse() const {
 
 bool UiContext::wantsKeyboard() const {
   makeCurrent();
-  return ImGui::GetIO().WantCaptureKeyboard;
+  return ImGui::IsAnyItemActive();
 }
 
 }  // namespace ambient::viewer

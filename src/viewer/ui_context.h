@@ -25,8 +25,11 @@ class UiContext {
   void newFrame(int width, int height, double dt_s);
   // Ends the frame (ImGui::Render); its draw data is what the renderer draws.
   void endFrame();
-  // Whether the last frame's panels took the mouse / the keyboard (a drag on a panel is no pan).
+  // Whether the last frame's panels took the mouse (a drag on a panel is no pan).
   bool wantsMouse() const;
+  // Whether a widget holds the keyboard as the last frame ended (a field being typed into or
+  // still dragged). Not ImGui's WantCaptureKeyboard: that is computed as a frame begins, so
+  // the frame that lets go of a dragged field still says it is held.
   bool wantsKeyboard() const;
   // Whether a mouse button was released since the last frame. Then wantsKeyboard() is stale:
   // it may still say a field is held by the mouse, and a key that arrives with the release,

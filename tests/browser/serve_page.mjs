@@ -78,17 +78,13 @@ try {
   if (s.edits[key] !== undefined && s.generation > gen0) ok(`dragging the ${key} slider edited it to ${s.edits[key]} (run ${s.generation})`);
   else fail(`dragging ${key} changed nothing: edits ${JSON.stringify(s.edits)}, generation ${gen0} -> ${s.generation}`);
 
-  // paused and settled: the canvas shows the session's own frame
-  // Space right after the drag should pause. On a busy machine it sometimes does not reach the
-  // session's shortcuts in the browser (an open defect, docs/serve.md): then a click on the
-  // picture and a second Space, said in the log, and the pause itself is still checked.
+  // Space right after the drag pauses (the session test TheKeysWorkOneFrameAfterASliderDrag
+  // has the case that once failed here on a busy machine); then, paused and settled, the
+  // canvas shows the session's own frame
   await page.keyboard.press('Space');
   s = await waitStatus(server, (st) => !st.playing, 5000);
-  if (s.playing) {
-    console.log('note: Space right after the slider drag did not pause; clicked the picture and pressed it again');
-    await page.mouse.click(500, 300);
-    await page.keyboard.press('Space');
-  }
+  if (!s.playing) ok('Space right after the slider drag pauses');
+  else fail('Space right after the slider drag did not pause');
   s = await waitStatus(server, (st) => !st.playing && st.complete, 60000);
   let settled = false, seen = '';
   for (let i = 0; i < 40 && !settled; i++) {

@@ -95,6 +95,23 @@ TEST(Session, TheKeysStillWorkAfterASliderDrag) {
   EXPECT_TRUE(s.playback().playing());
 }
 
+TEST(Session, TheKeysWorkOneFrameAfterASliderDrag) {
+  // the release, one frame, then the key: that frame let go of the field, but ImGui's keyboard
+  // capture was computed as it began, with the field still held (the browser test's Space
+  // that did not pause on a busy machine)
+  Session s(options("fig3_8_trajectories.toml", {"platform.omega=0.6"}));
+  ASSERT_TRUE(s.waitForSimulation(120));
+  frames(s, 3);
+  ASSERT_TRUE(dragWidget(s, "platform.omega", 40, false));
+  s.handle(MouseButton{0, false});
+  frames(s, 1);
+  ASSERT_FALSE(s.playback().playing());
+  s.handle(KeyEvent{Key::Space, true});
+  EXPECT_TRUE(s.playback().playing());
+  s.handle(KeyEvent{Key::Space, false});
+  frames(s, 1);
+}
+
 TEST(Session, ScrubbingBackShowsTheEarlierFramesPixels) {
   Session s(options("beanie_passive.toml"));
   ASSERT_TRUE(s.waitForSimulation(60));
