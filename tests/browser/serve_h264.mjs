@@ -1,7 +1,7 @@
 // `ambient serve` with the H.264 stream in Debian's chromium: ?codec=h264 gets frames decoded
 // by WebCodecs' VideoDecoder (window.ambient.codec 'h264'), playing changes them and not as
-// IDRs, pings are answered, and the canvas matches the session's frame within the H.264
-// tolerance; ?codec=jpeg beside it still gets JPEG; ?codec=auto picks H.264 here and JPEG where
+// IDRs, pings are answered, an odd size starts a new IDR and is cropped, and the canvas matches
+// the session's frame within the H.264 tolerance; ?codec=jpeg beside it still gets JPEG; ?codec=auto picks H.264 here and JPEG where
 // VideoDecoder is missing; a decoder error falls back to JPEG. Usage: node serve_h264.mjs AMBIENT
 // SOURCE_DIR WORK_DIR
 import fs from 'node:fs';
@@ -44,10 +44,21 @@ try {
   if (s.h264_clients === 1) ok('the server counts 1 H.264 client');
   else fail(`${s.h264_clients} H.264 clients, expected 1`);
 
-  // pings are answered (by a frame or an ack) with H.264 too
+  // pings are answered with H.264 too: by an ack while the picture is still, and by a frame
+  // after a key that changes it (the Help panel; a ping the key's frame left behind is acked,
+  // so three tries)
   const answers = [];
-  for (let i = 0; i < 3; i++) answers.push(await page.evaluate(() => window.ambient.pingAnswered()));
-  ok('pings answered: ' + answers.map((x) => x.by).join(', '));
+  for (let i = 0; i < 2; i++) answers.push(await page.evaluate(() => window.ambient.pingAnswered()));
+  for (let i = 0; i < 3 && !answers.some((x) => x.by === 'frame'); i++) {
+    answers.push(await page.evaluate(() => {
+      const canvas = document.getElementById('view');
+      for (const type of ['keydown', 'keyup']) canvas.dispatchEvent(new KeyboardEvent(type, { key: 'h', bubbles: true }));
+      return window.ambient.pingAnswered();
+    }));
+  }
+  const by = answers.map((x) => x.by).join(', ');
+  if (answers.some((x) => x.by === 'frame')) ok('pings answered: ' + by);
+  else fail('no ping answered by an H.264 frame: ' + by);
 
   // playing changes the frames, as deltas (a few IDRs at most: the join, a dropped chain)
   const before = await stats(page);
@@ -62,7 +73,18 @@ try {
   if (keys > decoded / 2) fail(`${keys} of ${decoded} frames were IDRs: the stream is not inter-coded`);
   if (a.codec !== 'h264') fail(`the page fell back to ${a.codec} while playing: ${a.fallback}`);
 
-  // paused and settled: the canvas shows the session's own frame
+  // an odd size: the stream is padded to 802x482 (a new IDR), the page crops to 801x481
+  const keys0 = a.keyFrames;
+  await page.setViewportSize({ width: 801, height: 481 });
+  await page.waitForFunction(() => window.ambient.width === 801 && window.ambient.height === 481, null, { timeout: 20000 })
+    .catch(() => {});
+  a = await stats(page);
+  const canvasSize = await page.evaluate(() => [document.getElementById('view').width, document.getElementById('view').height]);
+  if (a.width === 801 && canvasSize.join('x') === '801x481' && a.keyFrames > keys0 && a.codec === 'h264')
+    ok(`an odd size: frames at 801x481 from the padded stream (${a.keyFrames - keys0} new IDR)`);
+  else fail(`an odd size: width ${a.width}, canvas ${canvasSize.join('x')}, ${a.keyFrames - keys0} new IDRs, codec ${a.codec}`);
+
+  // paused and settled: the canvas (at the odd size) shows the session's own frame
   await page.keyboard.press('Space');
   s = await waitStatus(server, (x) => !x.playing && x.complete, 60000);
   const unsettled = await waitSettled(server, page, work);
