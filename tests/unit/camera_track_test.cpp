@@ -33,7 +33,9 @@ TEST(CameraTrack, KeepsTheSubjectInsideAtEverySample) {
     EXPECT_GE(r.ymax, b.ymax) << "sample " << k;
     // smooth zoom: a sample changes the height by a small fraction
     const double span = r.ymax - r.ymin;
-    if (k > 0) EXPECT_LT(std::abs(span - last_span), 0.05 * span) << "sample " << k;
+    if (k > 0) {
+      EXPECT_LT(std::abs(span - last_span), 0.05 * span) << "sample " << k;
+    }
     last_span = span;
   }
 }
