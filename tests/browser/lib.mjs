@@ -11,11 +11,11 @@ export function fail(message) {
 export const ok = (message) => console.log('ok: ' + message);
 export const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
-// starts `ambient serve SCENE --port 0 ARGS...` in `dir` (its log beside it, DIR.log);
+// starts `ambient serve SCENE --port 0 ARGS...` in `dir` with `env` (its log beside it, DIR.log);
 // resolves to { proc, url, base, token, log }
-export function startServer(ambient, scene, dir, args = []) {
+export function startServer(ambient, scene, dir, args = [], env = process.env) {
   fs.mkdirSync(dir, { recursive: true });
-  const proc = spawn(ambient, ['serve', scene, '--port', '0', ...args], { cwd: dir, stdio: ['ignore', 'pipe', 'pipe'] });
+  const proc = spawn(ambient, ['serve', scene, '--port', '0', ...args], { cwd: dir, env, stdio: ['ignore', 'pipe', 'pipe'] });
   const logPath = dir + '.log';
   const log = fs.createWriteStream(logPath);
   proc.stderr.pipe(log);

@@ -53,7 +53,11 @@ async function getsAFrame(port, ms = 10000) {
   return f && f.data[12] === 0 && f.data[16] === 0xff && f.data[17] === 0xd8;  // kind JPEG, its SOI marker
 }
 
-const server = await startServer(ambient, scene, cwd, ['--out', out]);
+// under AddressSanitizer (scripts/test --sanitize) freed memory waits in a quarantine of 256 MB
+// before it is reused, which would read as growth: the server gets a small one, so the same
+// allowance holds
+const env = process.env.ASAN_OPTIONS ? { ...process.env, ASAN_OPTIONS: process.env.ASAN_OPTIONS + ':quarantine_size_mb=8' } : process.env;
+const server = await startServer(ambient, scene, cwd, ['--out', out], env);
 const port = Number(new URL(server.url).port);
 try {
   // warm up: one client for a while (fonts, buffers), then the memory before
