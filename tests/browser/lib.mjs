@@ -117,12 +117,15 @@ export async function waitSettled(server, page, work) {
   return seen + ` (${work}/unsettled_a.png, unsettled_b.png)`;
 }
 
-// the page's canvas against the session's /frame.png with `ambient compare` (NAME_session.png,
+// the page's canvas (read back from the canvas element) against the session's /frame.png with `ambient compare` (NAME_session.png,
 // NAME_canvas.png, NAME_diff.png in `work`); '' when they match, else compare's output
 export async function compareCanvas(ambient, server, page, work, name, maxAbs, maxFraction) {
   const png = await fetch(server.base + '/frame.png');
   fs.writeFileSync(`${work}/${name}_session.png`, Buffer.from(await png.arrayBuffer()));
-  await page.locator('#view').screenshot({ path: `${work}/${name}_canvas.png` });
+  // the canvas' own pixels (its backing store as PNG), not a screenshot of the page: the
+  // page's badges and links float over the canvas and are no part of the frame
+  const dataUrl = await page.evaluate(() => document.getElementById('view').toDataURL('image/png'));
+  fs.writeFileSync(`${work}/${name}_canvas.png`, Buffer.from(dataUrl.slice(dataUrl.indexOf(',') + 1), 'base64'));
   try {
     execFileSync(ambient, ['compare', `${work}/${name}_session.png`, `${work}/${name}_canvas.png`, '--max-abs', String(maxAbs),
                            '--max-fraction', String(maxFraction), '--diff', `${work}/${name}_diff.png`], { stdio: 'pipe' });

@@ -13,7 +13,8 @@ fs.mkdirSync(work, { recursive: true });
 
 // JPEG tolerance of the canvas against the session's frame: a channel may differ by up to
 // 48 levels at a pixel (edges of text and lines ring), and at most 0.1 % of the pixels by more
-// (measured at quality 85: 0.005 % over 48, max 77, PSNR 39 dB)
+// (measured at quality 85 on the canvas's own pixels, Debian chromium 156, 5 runs: 0.03-0.05 % over
+// 48, max 84-89, PSNR 38.4-38.9 dB; the text of the panels rings most)
 const MAX_ABS = 48, MAX_FRACTION = 0.001;
 
 const server = await startServer(ambient, src + '/scenes/beanie_passive.toml', work, ['--paused', '--out', work + '/out']);
