@@ -54,8 +54,11 @@ int runView(const ViewArgs& args);
 
 struct ServeArgs : SceneArgs {
   int port = 8080;                 // 0: any free port
-  std::string bind = "127.0.0.1";  // another address needs the token
-  std::string token;               // "" = a random one when needed
+  std::string bind = "127.0.0.1";  // this machine only
+  std::string token;               // "" = from token_file, AMBIENT_SERVE_TOKEN, or random
+  std::string token_file;          // the token's file (not visible in `ps`)
+  bool no_token = false;           // no token at all (warned)
+  std::vector<std::string> allow_origins, allow_hosts;  // beside the server's own
   std::string out = "ambient-serve";  // exports and downloads
   int width = 1280, height = 720;  // until the first page says its size
   bool paused = false;

@@ -93,10 +93,15 @@ CLI::App* addServe(CLI::App& app, ServeArgs& a) {
   auto* c = app.add_subcommand("serve", "The interactive session of `view` in a browser, rendered off-screen (headless machines)");
   addSceneArgs(c, a);
   c->add_option("--port", a.port, "TCP port (default 8080; 0 = any free port, printed)")->check(CLI::Range(0, 65535));
-  c->add_option("--bind", a.bind,
-                "Address to listen on (default 127.0.0.1: this machine only). Any other address "
-                "exposes the session and requires an access token in the URL");
-  c->add_option("--token", a.token, "The access token (8-128 of A-Z a-z 0-9 - _; default: random when one is needed)");
+  c->add_option("--bind", a.bind, "Address to listen on (default 127.0.0.1: this machine only)");
+  c->add_option("--token", a.token,
+                "The access token (8-128 of A-Z a-z 0-9 - _; default: random). Other users see it in `ps`: "
+                "prefer --token-file or AMBIENT_SERVE_TOKEN");
+  c->add_option("--token-file", a.token_file, "Read the access token from the first line of this file");
+  c->add_flag("--no-token", a.no_token, "Serve without an access token: anyone who reaches the port drives the session");
+  c->add_option("--allow-origin", a.allow_origins,
+                "Also accept pages of this origin (http[s]://host[:port], e.g. a reverse proxy's); repeatable");
+  c->add_option("--allow-host", a.allow_hosts, "Also answer to this host name (a proxy's or an alias); repeatable");
   c->add_option("--out", a.out, "Directory of Save PNG / Render MP4 / Save as scene, offered as downloads (default ambient-serve)");
   c->add_option("--width", a.width, "Frame width until a page says its size (default 1280)")->check(CLI::Range(16, 4096));
   c->add_option("--height", a.height, "Frame height until a page says its size (default 720)")->check(CLI::Range(16, 4096));
@@ -105,7 +110,8 @@ CLI::App* addServe(CLI::App& app, ServeArgs& a) {
   c->add_option("--quality", a.quality, "JPEG quality of the frames, 10..100 (default 85)")->check(CLI::Range(10, 100));
   c->add_option("--exit-after", a.exit_after, "Stop after this many seconds (for scripts and tests)")
       ->check(CLI::NonNegativeNumber);
-  c->footer("Open the printed URL in a browser; from another machine through an SSH tunnel:\n"
+  c->footer("Open the printed URL in a browser (it holds the token; the page keeps it as a cookie);\n"
+            "from another machine through an SSH tunnel:\n"
             "  ssh -L 8080:localhost:8080 cluster-node   (then open http://127.0.0.1:8080/)\n"
             "Every connected page sees and drives the same session (at most 8 at once).\n"
             "Frames are H.264 where the browser decodes it with WebCodecs, else JPEG; the page's\n"

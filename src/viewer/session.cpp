@@ -419,7 +419,9 @@ void Session::savePng(const std::string& path) { image::writePng(sceneFrame(), p
 std::string Session::sceneText() const {
   // the edits, the camera, and the playhead as the still's time ([render] at)
   std::vector<std::string> sets = edits_.with("render.at", formatNumber(playback_->time()));
-  std::string head = "# saved by ambient view from " + scene_path_ + "\n";
+  // the original's file name only: a saved scene may be downloaded by a page of `serve`, and
+  // the directories above it are none of the page's business
+  std::string head = "# saved by ambient view from " + std::filesystem::path(scene_path_).filename().string() + "\n";
   for (const std::string& o : sets) head += "#   --set " + o + "\n";
   // after a branch the file holds the latest parameters from t = 0, which is not the run shown
   if (segments_.size() > 1) {

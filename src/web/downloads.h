@@ -1,7 +1,8 @@
 #pragma once
 // The output directory as downloads: what the page lists and what /files/NAME may serve. Only
 // plain names of regular files directly in the directory (no '/', no leading '.', so neither
-// "..", nor a hidden temporary file of an export still being written, nor a symlink out).
+// "..", nor a hidden temporary file of an export still being written, nor a symlink out),
+// and only names that are UTF-8 (they go to the page in a WebSocket text frame).
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -18,8 +19,9 @@ struct ExportFile {
 
 // Whether `name` is a file name /files/ may serve (see above); no file system access.
 bool safeFileName(std::string_view name);
-// The files of `dir` a page may download, by name.
-std::vector<ExportFile> listExports(const std::string& dir);
+// The files of `dir` a page may download, by name; the regular files left out for their name
+// go to `skipped` when given.
+std::vector<ExportFile> listExports(const std::string& dir, std::vector<std::string>* skipped = nullptr);
 // The full path of `name` in `dir` if it is safe and a regular file (no symlink); "" if not.
 std::string exportFilePath(const std::string& dir, std::string_view name);
 // A MIME type by extension (.png, .mp4, .toml; anything else is application/octet-stream).

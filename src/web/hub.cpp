@@ -98,7 +98,12 @@ std::string Hub::statusJson() {
   j += ",\"messages\":" + std::to_string(k.messages) + ",\"refused\":" + std::to_string(k.refused) +
        ",\"rate_dropped\":" + std::to_string(k.rate_dropped) + ",\"inbox_dropped\":" + std::to_string(k.inbox_dropped) +
        ",\"events_applied\":" + std::to_string(s.events_applied);
-  j += ",\"http_requests\":" + std::to_string(k.http_requests) + ",\"http_refused\":" + std::to_string(k.http_refused);
+  j += ",\"http_requests\":" + std::to_string(k.http_requests) + ",\"http_refused\":" + std::to_string(k.http_refused) +
+       ",\"host_refused\":" + std::to_string(k.host_refused) + ",\"origin_refused\":" + std::to_string(k.origin_refused) +
+       ",\"token_refused\":" + std::to_string(k.token_refused) + ",\"clients_timed_out\":" + std::to_string(k.clients_timed_out) +
+       ",\"connections\":" + std::to_string(connections_.size()) +
+       ",\"connections_evicted\":" + std::to_string(connections_.evicted()) +
+       ",\"connections_refused\":" + std::to_string(connections_.refused());
   j += ",\"t\":" + jsonNumber(s.t) + ",\"playing\":" + (s.playing ? "true" : "false") +
        ",\"complete\":" + (s.complete ? "true" : "false") +
        ",\"generation\":" + std::to_string(s.generation) + ",\"width\":" + std::to_string(s.width) +

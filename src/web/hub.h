@@ -10,6 +10,9 @@
 #include <string>
 
 #include "image/image.h"
+#include "web/connection_table.h"
+#include "web/frame_png.h"
+#include "web/rate_limit.h"
 #include "web/shared_state.h"
 
 namespace ambient::web {
@@ -28,7 +31,10 @@ struct EncodedFrame {
 
 struct ServeLimits {
   int max_clients = 8;               // WebSocket clients at once; the next gets 503
-  int max_connections = 64;          // HTTP connections at once (page, status, downloads)
+  int max_connections = 64;          // HTTP connections at once (page, status, downloads) ...
+  int max_per_address = 32;          // ... and from one client address (connection_table.h)
+  double header_timeout_s = 5;       // to send a request's header and body
+  double write_timeout_s = 10;       // a client that takes no frame for this long is closed
   double events_per_second = 250;    // input messages per client, on average ...
   double event_burst = 500;          // ... with bursts of this many; the excess is dropped
   size_t max_frame_bytes = 65536;    // a WebSocket message over this closes the connection
@@ -40,12 +46,15 @@ struct HubCounters {
   long frames_sent = 0, frames_skipped = 0;  // skipped: replaced in a slot before it was sent
   long messages = 0, refused = 0, rate_dropped = 0, inbox_dropped = 0;
   long clients_joined = 0, clients_refused = 0, http_requests = 0, http_refused = 0;
+  long host_refused = 0, origin_refused = 0, token_refused = 0;  // why (http_refused: all three)
+  long clients_timed_out = 0;  // took no frame for write_timeout_s
   long key_requests = 0;  // IDRs asked for because an H.264 client lost a frame
 };
 
 class Hub {
  public:
-  Hub(SharedState& state, const ServeLimits& limits) : state_(state), limits_(limits) {}
+  Hub(SharedState& state, const ServeLimits& limits)
+      : state_(state), limits_(limits), connections_(limits.max_connections, limits.max_per_address) {}
 
   // Registers a client; its id, or 0 when max_clients are connected.
   int join(const std::shared_ptr<WsClient>& client);
@@ -69,7 +78,10 @@ class Hub {
   SharedState& state() { return state_; }
   const ServeLimits& limits() const { return limits_; }
   HubCounters& counters() { return counters_; }
-  int& httpConnections() { return http_connections_; }
+  ConnectionTable& connections() { return connections_; }
+  FramePng& framePng() { return frame_png_; }
+  // log lines about refused requests: a few a second, so a flood is not a flood of lines
+  bool mayLogRefusal() { return refusal_log_.allow(); }
 
  private:
   void countCodecs();
@@ -79,7 +91,9 @@ class Hub {
   std::map<int, std::shared_ptr<WsClient>> clients_;
   std::shared_ptr<const EncodedFrame> last_;
   int next_id_ = 1;
-  int http_connections_ = 0;
+  ConnectionTable connections_;
+  FramePng frame_png_;
+  RateLimit refusal_log_{5, 20};
   HubCounters counters_;
 };
 

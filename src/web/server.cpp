@@ -21,7 +21,8 @@ namespace asio = boost::asio;
 using tcp = asio::ip::tcp;
 using Clock = std::chrono::steady_clock;
 
-// accepts connections while it lives; past max_connections a new one is closed at once
+// accepts connections while it lives; the hub's ConnectionTable lets each in, makes room for it
+// or refuses it (closed at once)
 class Listener : public std::enable_shared_from_this<Listener> {
  public:
   Listener(asio::io_context& io, tcp::endpoint at, Hub& hub, const ServeConfig& config)
@@ -38,13 +39,15 @@ class Listener : public std::enable_shared_from_this<Listener> {
         if (ec != asio::error::operation_aborted) self->accept();
         return;
       }
-      if (self->hub_.httpConnections() >= self->hub_.limits().max_connections) {
+      const auto peer = socket.remote_endpoint(ec);
+      const uint64_t id = ec ? 0 : self->hub_.connections().admit(peer.address().to_string());
+      if (id == 0) {
         socket.close(ec);
       } else {
         // frames and acks go out at once: without this, a frame's last partial segment waits
         // for the page's delayed ACK (Nagle), up to 40 ms on Linux
         socket.set_option(tcp::no_delay(true), ec);
-        std::make_shared<HttpSession>(std::move(socket), self->hub_, self->config_)->start();
+        std::make_shared<HttpSession>(std::move(socket), self->hub_, self->config_, id)->start();
       }
       self->accept();
     });
@@ -79,13 +82,15 @@ int runServer(const ServerOptions& o) {
   SharedState state;
   asio::io_context io(1);
   Hub hub(state, o.config.limits);
+  ServeConfig config = o.config;  // the port, once bound, names the token's cookie
   std::shared_ptr<Listener> listener;
   try {
-    listener = std::make_shared<Listener>(io, tcp::endpoint(addressOf(o.config.access.bind), static_cast<unsigned short>(o.port)),
-                                          hub, o.config);
+    listener = std::make_shared<Listener>(io, tcp::endpoint(addressOf(config.access.bind), static_cast<unsigned short>(o.port)),
+                                          hub, config);
   } catch (const boost::system::system_error& e) {
-    throw std::runtime_error("cannot listen on " + o.config.access.bind + ":" + std::to_string(o.port) + ": " + e.code().message());
+    throw std::runtime_error("cannot listen on " + config.access.bind + ":" + std::to_string(o.port) + ": " + e.code().message());
   }
+  config.access.port = listener->port();
   listener->accept();
   const Post post = [&io, &hub](std::function<void(Hub&)> task) {
     asio::post(io, [&hub, task = std::move(task)] { task(hub); });
@@ -105,7 +110,7 @@ int runServer(const ServerOptions& o) {
       }
     };
   };
-  const LoopOptions loop{o.config.out_dir, o.jpeg_quality, 60};
+  const LoopOptions loop{config.out_dir, o.jpeg_quality, 60};
   std::atomic<bool> session_ready{false};
   std::thread session_thread(guarded([&] {
     viewer::Session session(o.session);
@@ -126,7 +131,7 @@ int runServer(const ServerOptions& o) {
 
   // the main thread waits for the session, then announces the URL, then for a stop
   while (!session_ready && !state.stop && !sim::stopRequested()) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  if (session_ready && o.on_listening) o.on_listening(serverUrl(o.config.access, listener->port()));
+  if (session_ready && o.on_listening) o.on_listening(serverUrl(config.access, listener->port()));
   const auto t0 = Clock::now();
   while (!state.stop && !sim::stopRequested() && !(o.stop && *o.stop)) {
     if (o.exit_after > 0 && std::chrono::duration<double>(Clock::now() - t0).count() > o.exit_after) break;

@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cstring>
+#include <set>
 #include <thread>
 
 #include "output/h264_stream.h"
@@ -35,9 +36,19 @@ struct LoopState {
   std::map<int, uint32_t> unanswered;  // pings since the last frame
   std::shared_ptr<const image::Image> last;
   std::vector<ExportFile> files;
+  std::set<std::string> skipped_logged;  // names of files left out of the list, logged once
   uint32_t frame_number = 0;
   long frames = 0, events = 0;
 };
+
+// a file of the output directory that is not offered for its name: one log line (of the
+// first 100 such names)
+void logSkipped(const std::vector<std::string>& names, std::set<std::string>& logged) {
+  for (const std::string& n : names) {
+    if (logged.size() >= 100 || !logged.insert(n).second) continue;
+    logLine("not offered for download (its name is not plain UTF-8): \"" + printable(n, 80) + "\"");
+  }
+}
 
 // one client message, applied to the session
 void apply(viewer::Session& session, const Inbound& in, LoopState& ls, const Post& post) {
@@ -46,8 +57,9 @@ void apply(viewer::Session& session, const Inbound& in, LoopState& ls, const Pos
     ++ls.events;
   } else if (const auto* edit = std::get_if<EditMessage>(&in.message)) {
     const auto refused = session.edit(edit->key, edit->value);
-    logLine("client " + std::to_string(in.client) + ": edit " + edit->key + " = " + edit->value +
-            (refused ? " refused: " + *refused : ""));
+    if (in.log)
+      logLine("client " + std::to_string(in.client) + ": edit " + printable(edit->key) + " = " + printable(edit->value) +
+              (refused ? " refused: " + printable(*refused, 160) : ""));
     const std::string json = "{\"type\":\"edit\",\"key\":" + jsonString(edit->key) + ",\"ok\":" +
                              (refused ? "false,\"error\":" + jsonString(*refused) : std::string("true")) + "}";
     post([client = in.client, json](Hub& hub) { hub.text(client, json); });
@@ -94,7 +106,9 @@ void runSessionLoop(viewer::Session& session, SharedState& state, const LoopOpti
     // the output directory, for the downloads the page offers
     if (now - last_list > std::chrono::milliseconds(500)) {
       last_list = now;
-      std::vector<ExportFile> files = listExports(options.out_dir);
+      std::vector<std::string> skipped;
+      std::vector<ExportFile> files = listExports(options.out_dir, &skipped);
+      logSkipped(skipped, ls.skipped_logged);
       if (files != ls.files) {
         ls.files = std::move(files);
         post([json = filesJson(ls.files)](Hub& hub) { hub.textAll(json); });

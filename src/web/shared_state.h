@@ -24,6 +24,7 @@ namespace ambient::web {
 struct Inbound {
   int client = 0;
   Message message;
+  bool log = true;  // within its client's log budget: the session may log it (an edit)
 };
 
 // Bounded: a full inbox drops the newest message (the limit is far above what the rate limits

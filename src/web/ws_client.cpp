@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "web/log.h"
+#include "web/security_headers.h"
 
 namespace ambient::web {
 
@@ -16,7 +17,7 @@ constexpr size_t kMaxTexts = 32;  // notices waiting for one client; the oldest 
 }
 
 WsClient::WsClient(asio::ip::tcp::socket socket, Hub& hub)
-    : ws_(std::move(socket)), hub_(hub), input_(hub.limits().events_per_second, hub.limits().event_burst),
+    : ws_(std::move(socket)), write_deadline_(ws_.get_executor()), hub_(hub), input_(hub.limits().events_per_second, hub.limits().event_burst),
       log_budget_(2, 10) {}
 
 void WsClient::start(beast::http::request<beast::http::string_body> request) {
@@ -28,6 +29,7 @@ void WsClient::start(beast::http::request<beast::http::string_body> request) {
   beast::get_lowest_layer(ws_).expires_never();
   ws_.set_option(t);
   ws_.read_message_max(hub_.limits().max_frame_bytes);
+  ws_.set_option(websocket::stream_base::decorator([](websocket::response_type& res) { addSecurityHeaders(res); }));
   ws_.async_accept(request, [self = shared_from_this()](beast::error_code ec) {
     if (ec) return self->end("handshake failed: " + ec.message());
     if (self->hub_.join(self) == 0) {
@@ -69,17 +71,16 @@ void WsClient::handle(std::string_view text) {
   Message m = parseMessage(text);
   if (const auto* r = std::get_if<Refused>(&m)) return refuse(r->reason, text);
   if (const auto* c = std::get_if<CodecMessage>(&m)) return hub_.setCodec(id_, c->codec);
-  if (!hub_.state().inbox.push(Inbound{id_, std::move(m)})) ++k.inbox_dropped;
+  // an edit is logged by the session only within this client's log budget
+  const bool log = !std::holds_alternative<EditMessage>(m) || log_budget_.allow();
+  if (!hub_.state().inbox.push(Inbound{id_, std::move(m), log})) ++k.inbox_dropped;
 }
 
 void WsClient::refuse(const std::string& why, std::string_view text) {
   ++hub_.counters().refused;
   if (!log_budget_.allow()) return;  // a flood of bad messages is not a flood of log lines
-  std::string shown(text.substr(0, 40));
-  for (char& c : shown)
-    if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) c = '?';
   logLine("client " + std::to_string(id_) + ": dropped a message (" + why + ")" +
-          (shown.empty() ? "" : ": \"" + shown + (text.size() > 40 ? "...\"" : "\"")));
+          (text.empty() ? "" : ": \"" + printable(text, 40) + "\""));
 }
 
 void WsClient::setCodec(Codec codec) {
@@ -118,6 +119,7 @@ void WsClient::pump() {
     writing_text_ = std::move(texts_.front());
     texts_.pop_front();
     writing_ = true;
+    armWriteDeadline();
     ws_.text(true);
     ws_.async_write(asio::buffer(writing_text_), [self = shared_from_this()](beast::error_code ec, size_t) { self->onWrite(ec); });
     return;
@@ -143,6 +145,7 @@ void WsClient::writeFrame(std::shared_ptr<const EncodedFrame> frame) {
   header_[8] = uint8_t(w), header_[9] = uint8_t(w >> 8), header_[10] = uint8_t(h), header_[11] = uint8_t(h >> 8);
   header_[12] = h264 ? (f.key ? 2 : 1) : 0;
   writing_ = true;
+  armWriteDeadline();
   ws_.binary(true);
   const std::array<asio::const_buffer, 2> buffers{asio::buffer(header_), asio::buffer(h264 ? *f.h264 : *f.jpeg)};
   ws_.async_write(buffers, [self = shared_from_this()](beast::error_code ec, size_t) {
@@ -151,7 +154,20 @@ void WsClient::writeFrame(std::shared_ptr<const EncodedFrame> frame) {
   });
 }
 
+// a write that has not completed after write_timeout_s: the client stopped reading, and
+// holds a slot it does not use; its socket is closed (which ends the write with an error)
+void WsClient::armWriteDeadline() {
+  write_deadline_.expires_after(std::chrono::milliseconds(static_cast<long>(hub_.limits().write_timeout_s * 1000)));
+  write_deadline_.async_wait([self = shared_from_this()](beast::error_code ec) {
+    if (ec || !self->writing_ || self->ended_) return;
+    ++self->hub_.counters().clients_timed_out;
+    self->end("took no frame for " + std::to_string(static_cast<int>(self->hub_.limits().write_timeout_s)) + " s; closed");
+    beast::get_lowest_layer(self->ws_).socket().close(ec);
+  });
+}
+
 void WsClient::onWrite(beast::error_code ec) {
+  write_deadline_.cancel();
   writing_ = false;
   writing_frame_.reset();
   if (ec) return end("write failed: " + ec.message());

@@ -6,9 +6,10 @@
 // gets the newest frame when its last write is done, never a queue of stale ones. H.264 frames
 // depend on the ones before, so they wait in order in a short chain (frame_chain.h); when it is
 // full the chain is dropped, and the client gets nothing until the next IDR (asked for at
-// once). A bad message
-// is logged and dropped; a broken connection, a message over max_frame_bytes or a client
-// silent past the idle timeout ends this client only.
+// once). A bad message is logged and dropped; a broken connection, a message over
+// max_frame_bytes, a client silent past the idle timeout or one that takes no frame for the
+// write timeout (a write that does not complete: the client stopped reading) ends this
+// client only, and frees its slot.
 //
 // Frame header (little-endian): uint32 frame number, uint32 the newest ping id of this client
 // that the frame answers (0: none), uint16 width, uint16 height (px, the picture: an H.264
@@ -53,9 +54,11 @@ class WsClient : public std::enable_shared_from_this<WsClient> {
   void pump();
   void writeFrame(std::shared_ptr<const EncodedFrame> frame);
   void onWrite(boost::beast::error_code ec);
+  void armWriteDeadline();
   void end(const std::string& why);
 
   boost::beast::websocket::stream<boost::beast::tcp_stream> ws_;
+  boost::asio::steady_timer write_deadline_;
   boost::beast::flat_buffer buffer_;
   Hub& hub_;
   int id_ = 0;

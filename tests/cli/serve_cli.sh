@@ -8,7 +8,7 @@ contains bad_scene bad_scene.err "missing.toml"
 run bad_set 2 "$AMBIENT" serve "$SCENE" --set platform.M=-1 --out out2
 contains bad_set bad_set.err "platform.M"
 run short_token 2 "$AMBIENT" serve "$SCENE" --token abc --out out3
-contains short_token short_token.err "--token must have 8 to 128 characters"
+contains short_token short_token.err "--token: the token must have 8 to 128 characters"
 run bad_bind 2 "$AMBIENT" serve "$SCENE" --bind cluster-node --out out4
 contains bad_bind bad_bind.err "--bind cluster-node: not an IPv4 or IPv6 address"
 run bad_port 2 "$AMBIENT" serve "$SCENE" --port 70000 --out out5

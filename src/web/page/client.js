@@ -8,8 +8,14 @@
   const ctx = canvas.getContext('2d');
   const stateEl = document.getElementById('state');
   const filesEl = document.getElementById('files');
-  const token = new URLSearchParams(location.search).get('token');
-  const withToken = (path) => token ? path + (path.includes('?') ? '&' : '?') + 'token=' + encodeURIComponent(token) : path;
+  // the access token came in the URL; the server gave it back as a cookie (HttpOnly, so no
+  // script reads it), which the socket and the downloads carry: it leaves the address bar,
+  // the history and the bookmarks
+  const query = new URLSearchParams(location.search);
+  if (query.has('token')) {
+    query.delete('token');
+    history.replaceState(null, '', location.pathname + (query.toString() ? '?' + query : '') + location.hash);
+  }
 
   // what tests and the benchmark read (window.ambient)
   // (codec: 'jpeg' or 'h264', the frames in use; videoFrames: those VideoDecoder gave)
@@ -163,7 +169,7 @@
     else if (files.length) filesEl.append('downloads: ');
     list.forEach((f, i) => {
       const a = document.createElement('a');
-      a.href = withToken('files/' + encodeURIComponent(f.name));
+      a.href = 'files/' + encodeURIComponent(f.name);
       a.download = f.name;
       a.textContent = f.name;
       if (i) filesEl.append(' · ');
@@ -221,7 +227,7 @@
   // --- the connection, again after a break
   function connect() {
     const url = (location.protocol === 'https:' ? 'wss://' : 'ws://') + location.host +
-                location.pathname.replace(/[^/]*$/, '') + withToken('ws');
+                location.pathname.replace(/[^/]*$/, '') + 'ws';
     ws = new WebSocket(url);
     ws.binaryType = 'arraybuffer';
     ws.onopen = () => {
