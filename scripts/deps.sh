@@ -11,7 +11,7 @@ ambient_packages=(
   poppler-utils libxml2-utils librsvg2-bin
   libglfw3-dev xvfb xauth xdotool imagemagick
   clang libclang-rt-14-dev
-  libboost-dev libturbojpeg0-dev chromium nodejs
+  libboost-dev libturbojpeg0-dev chromium nodejs curl
 )
 
 ambient_install_deps() {

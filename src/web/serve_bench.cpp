@@ -53,6 +53,8 @@ ServeBenchResult benchmarkServe(const std::string& scene, int width, int height,
   o.session.playing = false;
   o.session.export_dir = out.string();
   o.config.out_dir = out.string();
+  o.config.access = makeAccess("127.0.0.1", "");  // a random token, as a user's server has
+  o.config.names = localNames("127.0.0.1", {}, {});
   o.port = 0;
   std::atomic<bool> stop{false};
   std::atomic<int> port{0};
@@ -65,7 +67,7 @@ ServeBenchResult benchmarkServe(const std::string& scene, int width, int height,
   websocket::stream<asio::ip::tcp::socket> ws(io);
   ws.next_layer().connect({asio::ip::make_address("127.0.0.1"), static_cast<unsigned short>(port.load())});
   ws.next_layer().set_option(asio::ip::tcp::no_delay(true));  // as browsers do: input goes out at once
-  ws.handshake("127.0.0.1", "/ws");
+  ws.handshake("127.0.0.1", "/ws?token=" + o.config.access.token);
   const auto say = [&](const std::string& m) {
     ws.text(true);
     ws.write(asio::buffer(m));

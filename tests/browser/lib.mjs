@@ -35,8 +35,11 @@ export function startServer(ambient, scene, dir, args = [], env = process.env) {
   });
 }
 
+// the server's URL of `path` with its token (as scripts carry it)
+export const withToken = (server, path) => server.base + path + (server.token ? (path.includes('?') ? '&' : '?') + 'token=' + server.token : '');
+
 export async function status(server) {
-  const r = await fetch(server.base + '/status' + (server.token ? '?token=' + server.token : ''));
+  const r = await fetch(withToken(server, '/status'));
   return r.json();
 }
 
@@ -110,7 +113,7 @@ export async function waitSettled(server, page, work) {
            `complete ${b.complete}, generation ${b.generation}`;
   }
   for (const name of ['unsettled_a', 'unsettled_b']) {
-    const f = await fetch(server.base + '/frame.png');
+    const f = await fetch(withToken(server, '/frame.png'));
     fs.writeFileSync(`${work}/${name}.png`, Buffer.from(await f.arrayBuffer()));
     await sleep(500);
   }
@@ -120,7 +123,7 @@ export async function waitSettled(server, page, work) {
 // the page's canvas (read back from the canvas element) against the session's /frame.png with `ambient compare` (NAME_session.png,
 // NAME_canvas.png, NAME_diff.png in `work`); '' when they match, else compare's output
 export async function compareCanvas(ambient, server, page, work, name, maxAbs, maxFraction) {
-  const png = await fetch(server.base + '/frame.png');
+  const png = await fetch(withToken(server, '/frame.png'));
   fs.writeFileSync(`${work}/${name}_session.png`, Buffer.from(await png.arrayBuffer()));
   // the canvas' own pixels (its backing store as PNG), not a screenshot of the page: the
   // page's badges and links float over the canvas and are no part of the frame

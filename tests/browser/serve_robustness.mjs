@@ -43,7 +43,7 @@ async function responsive(server, what) {
 
 // a client that waits for its first binary frame (the JPEG after a 16-byte header)
 async function getsAFrame(port, ms = 10000) {
-  const c = await wsConnect(port);
+  const c = await wsConnect(port, WS);
   if (c.status !== 101) return false;
   c.socket.write(text('r 320 200 1'));
   const t0 = Date.now();
@@ -59,6 +59,8 @@ async function getsAFrame(port, ms = 10000) {
 const env = process.env.ASAN_OPTIONS ? { ...process.env, ASAN_OPTIONS: process.env.ASAN_OPTIONS + ':quarantine_size_mb=8' } : process.env;
 const server = await startServer(ambient, scene, cwd, ['--out', out], env);
 const port = Number(new URL(server.url).port);
+const WS = '/ws?token=' + server.token;  // the socket's path with the token, as scripts give it
+const HOST = `Host: 127.0.0.1:${port}\r\n`;
 try {
   // warm up: one client for a while (fonts, buffers), then the memory before
   if (await getsAFrame(port)) ok('a client gets JPEG frames');
@@ -68,19 +70,19 @@ try {
 
   // garbage on the TCP port: random bytes, a header over the limit, a body over the limit
   for (let i = 0; i < 10; i++) await rawSend(port, crypto.randomBytes(1000 + i * 5000));
-  await rawSend(port, 'GET / HTTP/1.1\r\nHost: x\r\nX-Big: ' + 'a'.repeat(20000) + '\r\n\r\n');
-  const body = await rawSend(port, 'POST / HTTP/1.1\r\nHost: x\r\nContent-Length: 100000\r\n\r\n' + 'b'.repeat(100000));
+  await rawSend(port, 'GET / HTTP/1.1\r\n' + HOST + 'X-Big: ' + 'a'.repeat(20000) + '\r\n\r\n');
+  const body = await rawSend(port, 'POST /?token=' + server.token + ' HTTP/1.1\r\n' + HOST + 'Content-Length: 100000\r\n\r\n' + 'b'.repeat(100000));
   if (body.includes('200 OK')) fail('a 100 kB body was accepted');
   await responsive(server, 'garbage bytes and oversized requests');
-  const traversal = await rawSend(port, 'GET /files/../serve.log HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n');
-  const encoded = await rawSend(port, 'GET /files/%2e%2e%2fcwd.log HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n');
+  const traversal = await rawSend(port, `GET /files/../serve.log?token=${server.token} HTTP/1.1\r\n${HOST}Connection: close\r\n\r\n`);
+  const encoded = await rawSend(port, `GET /files/%2e%2e%2fcwd.log?token=${server.token} HTTP/1.1\r\n${HOST}Connection: close\r\n\r\n`);
   if (traversal.startsWith('HTTP/1.1 404') && encoded.startsWith('HTTP/1.1 404')) ok('downloads never leave the output directory (404)');
   else fail('a download path left the output directory: ' + traversal.slice(0, 40) + ' / ' + encoded.slice(0, 40));
 
   // WebSocket abuse on one connection that must survive it: unknown types, binary, a message
   // over 4 KiB (dropped), then a ping it still answers
   let before = await status(server);
-  const c = await wsConnect(port);
+  const c = await wsConnect(port, WS);
   if (c.status !== 101) fail('no WebSocket upgrade: ' + c.status);
   for (const m of ['zz 1 2', 'q', '', 'm 1', 'k NoSuchKey 1', 'r 99999 99999 1', 'e ../x 1', '\u0000\u0001'])
     c.socket.write(text(m));
@@ -109,22 +111,22 @@ try {
   c.socket.destroy();
 
   // truncated, huge and invalid WebSocket messages: that connection goes, the server stays
-  const t = await wsConnect(port);
+  const t = await wsConnect(port, WS);
   t.socket.write(frame(1, 'm 1 2', { claim: 1000 }).subarray(0, 20));
   t.socket.destroy();
-  const h = await wsConnect(port);
+  const h = await wsConnect(port, WS);
   h.socket.write(frame(1, Buffer.alloc(100000, 0x61), { claim: 100000 }));
   const ht0 = Date.now();
   while (!h.closed && Date.now() - ht0 < 5000) await sleep(50);
   if (h.closed) ok('a 100 kB WebSocket message closes that connection');
   else fail('a 100 kB WebSocket message was read');
   h.socket.destroy();
-  const utf = await wsConnect(port);
+  const utf = await wsConnect(port, WS);
   utf.socket.write(frame(1, Buffer.from([0xff, 0xfe, 0x80])));  // a text frame that is no UTF-8
   await sleep(300);
   if (utf.closed) ok('a text frame that is not UTF-8 closes that connection (RFC 6455)');
   utf.socket.destroy();
-  const lie = await wsConnect(port);
+  const lie = await wsConnect(port, WS);
   lie.socket.write(frame(1, 'x', { claim: 2 ** 40 }).subarray(0, 14));
   await sleep(300);
   lie.socket.destroy();
@@ -132,12 +134,12 @@ try {
 
   // many connects and disconnects, and more clients at once than allowed
   for (let i = 0; i < 150; i++) {
-    const x = await wsConnect(port);
+    const x = await wsConnect(port, WS);
     if (i % 3 === 0) x.socket.write(text('m 10 10'));
     x.socket.destroy();
   }
   const many = [];
-  for (let i = 0; i < 12; i++) many.push(await wsConnect(port));
+  for (let i = 0; i < 12; i++) many.push(await wsConnect(port, WS));
   await sleep(500);
   const upgraded = many.filter((x) => x.status === 101 && !x.closed).length;
   const refused = many.filter((x) => x.status === 503).length;
@@ -151,7 +153,7 @@ try {
   // an H.264 client that stops reading while the picture keeps changing (the Help panel on and
   // off): its chain fills and is dropped, and an IDR is asked for; reading again, it gets an
   // IDR after what was already on its way
-  const slow = await wsConnect(port);
+  const slow = await wsConnect(port, WS);
   slow.socket.write(text('r 640 360 1'));
   slow.socket.write(text('c h264'));
   await sleep(500);

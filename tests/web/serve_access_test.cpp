@@ -13,23 +13,24 @@
 
 using namespace ambient::web;
 
-TEST(ServeAccess, ALocalBindNeedsNoTokenAnyOtherAddressARandomOne) {
-  EXPECT_TRUE(makeAccess("127.0.0.1", "").token.empty());
-  EXPECT_TRUE(makeAccess("::1", "").token.empty());
-  EXPECT_TRUE(makeAccess("localhost", "").token.empty());
-  // another loopback address, the machine's own address, every address: a token
-  for (const char* bind : {"127.0.0.2", "0.0.0.0", "192.168.1.5", "::"}) {
+TEST(ServeAccess, EveryBindGetsARandomTokenUnlessNoTokenIsAsked) {
+  // localhost included: the other users of a shared node reach it too
+  for (const char* bind : {"127.0.0.1", "::1", "localhost", "127.0.0.2", "0.0.0.0", "192.168.1.5", "::"}) {
     const Access a = makeAccess(bind, "");
     EXPECT_EQ(a.token.size(), 32u) << bind;
     EXPECT_FALSE(allowed(a, "/")) << bind;
     EXPECT_TRUE(allowed(a, "/?token=" + a.token)) << bind;
   }
+  const Access open = makeAccess("127.0.0.1", "", true);
+  EXPECT_TRUE(open.token.empty());
+  EXPECT_TRUE(allowed(open, "/status"));
+  EXPECT_THROW(makeAccess("127.0.0.1", "a-given-token", true), std::invalid_argument);
   std::set<std::string> tokens;
   for (int i = 0; i < 20; ++i) tokens.insert(randomToken());
   EXPECT_EQ(tokens.size(), 20u);
 }
 
-TEST(ServeAccess, AGivenTokenIsRequiredEvenLocally) {
+TEST(ServeAccess, AGivenTokenIsRequired) {
   const Access a = makeAccess("127.0.0.1", "secret-token_1");
   EXPECT_EQ(a.token, "secret-token_1");
   EXPECT_FALSE(allowed(a, "/status"));
@@ -43,6 +44,33 @@ TEST(ServeAccess, AGivenTokenIsRequiredEvenLocally) {
   EXPECT_THROW(makeAccess("0.0.0.0", "a&token=b-c-d"), std::invalid_argument);
   EXPECT_THROW(makeAccess("cluster-node", ""), std::invalid_argument);
   EXPECT_THROW(makeAccess("127.0.0.1; rm", ""), std::invalid_argument);
+}
+
+TEST(ServeAccess, TheTokenMayComeAsTheCookieOfThisPortOrAnAuthorizationHeader) {
+  Access a = makeAccess("127.0.0.1", "secret-token_1");
+  a.port = 8123;
+  EXPECT_EQ(cookieName(8123), "ambient-token-8123");
+  EXPECT_EQ(tokenCookie(a), "ambient-token-8123=secret-token_1; Path=/; HttpOnly; SameSite=Strict");
+  EXPECT_TRUE(allowed(a, Credentials{"/ws", "x=1; ambient-token-8123=secret-token_1", ""}));
+  EXPECT_TRUE(allowed(a, Credentials{"/ws", "ambient-token-8123=secret-token_1;y=2", ""}));
+  // the cookie of another port's server, a wrong one, a prefix of the name
+  EXPECT_FALSE(allowed(a, Credentials{"/ws", "ambient-token-8124=secret-token_1", ""}));
+  EXPECT_FALSE(allowed(a, Credentials{"/ws", "ambient-token-8123=secret-token_2", ""}));
+  EXPECT_FALSE(allowed(a, Credentials{"/ws", "xambient-token-8123=secret-token_1", ""}));
+  EXPECT_TRUE(allowed(a, Credentials{"/status", "", "token secret-token_1"}));
+  EXPECT_FALSE(allowed(a, Credentials{"/status", "", "Bearer secret-token_1"}));
+  EXPECT_FALSE(allowed(a, Credentials{"/status", "", "token secret-token_"}));
+  EXPECT_EQ(cookieValue("a=1; b=2", "b"), "2");
+  EXPECT_EQ(cookieValue("a=1; b=2", "c"), "");
+}
+
+TEST(ServeAccess, ATokenFileGivesItsFirstLine) {
+  const std::string path = ::testing::TempDir() + "/serve_token_file";
+  std::ofstream(path) << "  from-a-file_123 \nsecond line\n";
+  EXPECT_EQ(readTokenFile(path), "from-a-file_123");
+  std::ofstream(path) << "\n";
+  EXPECT_THROW(readTokenFile(path), std::invalid_argument);
+  EXPECT_THROW(readTokenFile(path + "_missing"), std::invalid_argument);
 }
 
 TEST(ServeAccess, TargetsSplitIntoPathAndQuery) {
@@ -76,6 +104,8 @@ TEST_F(ServeDownloads, OnlyPlainVisibleFilesOfTheDirectory) {
     EXPECT_FALSE(safeFileName(bad)) << bad;
   EXPECT_TRUE(safeFileName("ambient_view.png"));
   EXPECT_TRUE(safeFileName("run 2.mp4"));
+  EXPECT_TRUE(safeFileName("Überlauf φ.png"));
+  EXPECT_FALSE(safeFileName("bad\xff\xfe.png"));  // not UTF-8: it could not go to the page
 
   namespace fs = std::filesystem;
   const fs::path root = file("");
@@ -83,10 +113,13 @@ TEST_F(ServeDownloads, OnlyPlainVisibleFilesOfTheDirectory) {
   fs::create_directories(dir / "sub");
   std::ofstream(dir / "a.png") << "png";
   std::ofstream(dir / ".a.png.tmp-1-1") << "half written";
+  std::ofstream(dir / "latin1-\xe9.png") << "not UTF-8";
   std::ofstream(root / "secret.txt") << "outside";
   fs::create_symlink(root / "secret.txt", dir / "link.txt");
-  const auto files = listExports(dir.string());
+  std::vector<std::string> skipped;
+  const auto files = listExports(dir.string(), &skipped);
   ASSERT_EQ(files.size(), 1u);
+  EXPECT_EQ(skipped, std::vector<std::string>{"latin1-\xe9.png"});
   EXPECT_EQ(files[0].name, "a.png");
   EXPECT_EQ(files[0].bytes, 3u);
   EXPECT_EQ(exportFilePath(dir.string(), "a.png"), (dir / "a.png").string());
