@@ -171,6 +171,28 @@ try {
   st = await waitStatus(server, (x) => x.h264_clients === 0, 10000);
   if (st.h264_clients !== 0) fail(`${st.h264_clients} H.264 clients after it left`);
 
+  // names of --out: one with a space and a Greek letter downloads (percent-decoded); one that
+  // is not UTF-8 is left out of the list (one log line), and the list still reaches the page
+  fs.writeFileSync(out + '/run 2 \u03c6.png', 'png');
+  fs.writeFileSync(Buffer.concat([Buffer.from(out + '/latin1-'), Buffer.from([0xe9]), Buffer.from('.png')]), 'png');
+  const lister = await wsConnect(port, WS);
+  const lt0 = Date.now();
+  const listed = () => lister.messages.filter((m) => m.opcode === 1).map((m) => m.data.toString()).find((t) => t.includes('run 2'));
+  while (!listed() && Date.now() - lt0 < 5000) await sleep(100);
+  let names = [];
+  try { names = JSON.parse(listed()).files.map((f) => f.name); } catch (e) { /* below */ }
+  if (names.includes('run 2 \u03c6.png') && !names.some((n) => n.startsWith('latin1-')) && !lister.closed)
+    ok(`the page's list: ${names.join(', ')} (the name that is not UTF-8 left out)`);
+  else fail(`the page's list: ${JSON.stringify(names)}, closed ${lister.closed}`);
+  lister.socket.destroy();
+  const dl = await fetch(server.base + '/files/run%202%20%CF%86.png?token=' + server.token);
+  if (dl.status === 200 && /filename\*=UTF-8''run%202%20%CF%86\.png/.test(dl.headers.get('content-disposition')))
+    ok('a name with a space and a Greek letter downloads, named as it is');
+  else fail(`download of 'run 2 \u03c6.png': ${dl.status} ${dl.headers.get('content-disposition')}`);
+  const skippedLines = fs.readFileSync(server.log, 'utf8').split('\n').filter((l) => l.includes('not offered for download')).length;
+  if (skippedLines === 1) ok('the name that is not UTF-8: one log line');
+  else fail(`the name that is not UTF-8: ${skippedLines} log lines`);
+
   // still serving, memory flat, nothing outside the output directory
   if (await getsAFrame(port)) ok('after all that a fresh client gets frames');
   else fail('no frame for a fresh client after the abuse');
