@@ -19,6 +19,7 @@ std::optional<std::string> percentDecode(std::string_view s) {
   std::string out;
   out.reserve(s.size());
   for (size_t i = 0; i < s.size(); ++i) {
+    if (s[i] == '\0') return std::nullopt;
     if (s[i] != '%') {
       out += s[i];
       continue;

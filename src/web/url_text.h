@@ -8,7 +8,8 @@
 
 namespace ambient::web {
 
-// "%20" -> ' ' and so on; nothing when an escape is malformed or decodes to a NUL byte.
+// "%20" -> ' ' and so on; nothing when an escape is malformed or there is a NUL byte, raw or
+// escaped.
 std::optional<std::string> percentDecode(std::string_view s);
 
 // Every byte but A-Z a-z 0-9 - . _ ~ as %XX (RFC 3986's unreserved characters stay).

@@ -17,3 +17,7 @@ ambient_fuzz(scene_events scene_events_fuzz.cpp ambient_scene ambient_sim)
 # the parser alone (no session, no network): its one source file
 ambient_fuzz(serve_messages serve_messages_fuzz.cpp)
 target_sources(fuzz_serve_messages PRIVATE ${PROJECT_SOURCE_DIR}/src/web/messages.cpp)
+# the checks of a request's headers and target (no network)
+ambient_fuzz(serve_request serve_request_fuzz.cpp)
+target_sources(fuzz_serve_request PRIVATE ${PROJECT_SOURCE_DIR}/src/web/access.cpp ${PROJECT_SOURCE_DIR}/src/web/request_guard.cpp
+               ${PROJECT_SOURCE_DIR}/src/web/url_text.cpp)
