@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cstring>
+#include <exception>
 #include <set>
 #include <thread>
 
@@ -71,6 +72,16 @@ void apply(viewer::Session& session, const Inbound& in, LoopState& ls, const Pos
   }
 }
 
+// a message whose handling throws is dropped with a log line: no client's message ends the
+// session (Session::edit already turns an edit's errors into refusals; this is the net below)
+void applyGuarded(viewer::Session& session, const Inbound& in, LoopState& ls, const Post& post) {
+  try {
+    apply(session, in, ls, post);
+  } catch (const std::exception& e) {
+    logLine("client " + std::to_string(in.client) + ": a message failed and was dropped: " + printable(e.what(), 160));
+  }
+}
+
 void publishStatus(viewer::Session& session, SharedState& state, const LoopState& ls) {
   SessionStatus s;
   s.t = session.playback().time();
@@ -99,7 +110,7 @@ void runSessionLoop(viewer::Session& session, SharedState& state, const LoopOpti
   const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / options.max_fps));
   while (!state.stop) {
     const auto now = Clock::now();
-    for (const Inbound& in : state.inbox.drain()) apply(session, in, ls, post);
+    for (const Inbound& in : state.inbox.drain()) applyGuarded(session, in, ls, post);
     session.tick(std::chrono::duration<double>(now - last_tick).count());
     last_tick = now;
 
