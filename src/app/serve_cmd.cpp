@@ -72,6 +72,8 @@ int runServe(const ServeArgs& args) {
   };
   try {
     web::runServer(o);
+  } catch (const web::ListenError& e) {
+    throw UsageError(e.what());
   } catch (const std::runtime_error& e) {
     if (stopRequested()) return 128 + stopSignal();
     throw;

@@ -14,7 +14,9 @@ struct FramePng::Pool {
 
 FramePng::FramePng() : pool_(std::make_unique<Pool>()) {}
 
-FramePng::~FramePng() { pool_->threads.join(); }
+FramePng::~FramePng() { join(); }
+
+void FramePng::join() { pool_->threads.join(); }
 
 void FramePng::encode(std::shared_ptr<const image::Image> image, Done done) {
   boost::asio::post(pool_->threads, [this, image = std::move(image), done = std::move(done)] {

@@ -15,7 +15,9 @@ class FramePng {
  public:
   using Done = std::function<void(std::shared_ptr<const std::string> png)>;
   FramePng();
-  ~FramePng();  // waits for the picture being encoded
+  ~FramePng();  // joins
+  // Waits for the pictures asked for; none may be asked for after.
+  void join();
   FramePng(const FramePng&) = delete;
   FramePng& operator=(const FramePng&) = delete;
 

@@ -108,6 +108,8 @@ void HttpSession::respond(Request req) {
     return send(http::status::ok, std::string(a->content_type), std::string(a->body), keep,
                 by_url && asset == "index.html" ? tokenCookie(config_.access) : "");
   }
+  // browsers ask for an icon with every page load; there is none, and that is no error
+  if (path == "/favicon.ico") return send(http::status::no_content, "text/plain", "", keep);
   if (path == "/status") return send(http::status::ok, "application/json", hub_.statusJson(), keep);
   if (path == "/frame.png") return sendFramePng(keep);
   if (path.rfind("/files/", 0) == 0) {

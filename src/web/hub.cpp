@@ -1,11 +1,16 @@
 // The clients and what goes to them.
 #include "web/hub.h"
 
+#include "web/access.h"
 #include "web/json.h"
 #include "web/log.h"
 #include "web/ws_client.h"
 
 namespace ambient::web {
+
+Hub::Hub(SharedState& state, const ServeLimits& limits)
+    : state_(state), limits_(limits), session_id_(randomToken().substr(0, 16)),
+      connections_(limits.max_connections, limits.max_per_address) {}
 
 int Hub::join(const std::shared_ptr<WsClient>& client) {
   if (clients() >= limits_.max_clients) {

@@ -53,8 +53,7 @@ struct HubCounters {
 
 class Hub {
  public:
-  Hub(SharedState& state, const ServeLimits& limits)
-      : state_(state), limits_(limits), connections_(limits.max_connections, limits.max_per_address) {}
+  Hub(SharedState& state, const ServeLimits& limits);
 
   // Registers a client; its id, or 0 when max_clients are connected.
   int join(const std::shared_ptr<WsClient>& client);
@@ -73,6 +72,8 @@ class Hub {
   std::string statusJson();
   std::shared_ptr<const image::Image> lastImage() const { return last_ ? last_->image : nullptr; }
   int clients() const { return static_cast<int>(clients_.size()); }
+  // this server's run, random: a page that reconnects to a restarted server can tell
+  const std::string& sessionId() const { return session_id_; }
   int h264Clients() const { return state_.h264_clients; }
 
   SharedState& state() { return state_; }
@@ -88,6 +89,7 @@ class Hub {
 
   SharedState& state_;
   ServeLimits limits_;
+  std::string session_id_;
   std::map<int, std::shared_ptr<WsClient>> clients_;
   std::shared_ptr<const EncodedFrame> last_;
   int next_id_ = 1;

@@ -3,6 +3,8 @@
 
 #include <boost/asio.hpp>
 
+#include <unistd.h>
+
 #include <atomic>
 #include <chrono>
 #include <exception>
@@ -66,29 +68,35 @@ class Listener : public std::enable_shared_from_this<Listener> {
 asio::ip::address addressOf(const std::string& bind) {
   boost::system::error_code ec;
   const auto a = asio::ip::make_address(bind == "localhost" ? "127.0.0.1" : bind, ec);
-  if (ec) throw std::runtime_error("--bind " + bind + ": not an IP address");
+  if (ec) throw ListenError("--bind " + bind + ": not an IP address");
   return a;
 }
 
 }  // namespace
 
 std::string serverUrl(const Access& access, int port) {
-  const std::string host = access.bind.find(':') != std::string::npos ? "[" + access.bind + "]" : access.bind;
+  char name[256] = {};
+  const bool every = access.bind == "0.0.0.0" || access.bind == "::";
+  const std::string bind = every && gethostname(name, sizeof name - 1) == 0 && name[0] ? std::string(name) : access.bind;
+  const std::string host = bind.find(':') != std::string::npos ? "[" + bind + "]" : bind;
   return "http://" + host + ":" + std::to_string(port) + "/" + (access.token.empty() ? "" : "?token=" + access.token);
 }
 
 int runServer(const ServerOptions& o) {
   scene::loadScene(o.session.scene, o.session.sets);  // a bad scene fails before listening
   SharedState state;
-  asio::io_context io(1);
+  // the hub outlives the io_context: the handlers still queued when it goes hold sessions and
+  // clients, whose destructors tell the hub they are gone
   Hub hub(state, o.config.limits);
+  asio::io_context io(1);
   ServeConfig config = o.config;  // the port, once bound, names the token's cookie
   std::shared_ptr<Listener> listener;
   try {
     listener = std::make_shared<Listener>(io, tcp::endpoint(addressOf(config.access.bind), static_cast<unsigned short>(o.port)),
                                           hub, config);
   } catch (const boost::system::system_error& e) {
-    throw std::runtime_error("cannot listen on " + config.access.bind + ":" + std::to_string(o.port) + ": " + e.code().message());
+    throw ListenError("cannot listen on " + config.access.bind + ":" + std::to_string(o.port) + ": " + e.code().message() +
+                      (o.port != 0 ? " (--port 0 picks a free port)" : ""));
   }
   config.access.port = listener->port();
   listener->accept();
@@ -149,6 +157,7 @@ int runServer(const ServerOptions& o) {
   std::this_thread::sleep_for(std::chrono::milliseconds(50));  // the close frames go out
   io.stop();
   network_thread.join();
+  hub.framePng().join();  // a PNG still being encoded posts its answer to the stopped io_context
   if (error) std::rethrow_exception(error);
   return 0;
 }

@@ -5,6 +5,7 @@
 // returns when a stop is requested (SIGINT/SIGTERM through sim/stop.h, or exit_after).
 #include <atomic>
 #include <functional>
+#include <stdexcept>
 #include <string>
 
 #include "viewer/session.h"
@@ -23,11 +24,18 @@ struct ServerOptions {
   std::function<void(const std::string& url)> on_listening;
 };
 
-// The URL of a server: http://ADDR:PORT/ with ?token=... when it needs one.
+// The URL of a server: http://ADDR:PORT/ with ?token=... when it needs one. For a bind to
+// every address (0.0.0.0, ::), ADDR is the machine's host name, which other machines can open.
 std::string serverUrl(const Access& access, int port);
 
+// The address cannot be listened on (in use, not this machine's): a bad option, not a failure
+// of the server.
+struct ListenError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 // Serves until a stop is requested; returns 0. Throws scene::SceneError (a bad scene, before
-// it listens), std::runtime_error (the address cannot be bound) and render::RenderError.
+// it listens), ListenError (the address cannot be bound) and render::RenderError.
 int runServer(const ServerOptions& options);
 
 }  // namespace ambient::web

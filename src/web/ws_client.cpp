@@ -3,6 +3,7 @@
 
 #include <chrono>
 
+#include "web/json.h"
 #include "web/log.h"
 #include "web/security_headers.h"
 
@@ -39,7 +40,8 @@ void WsClient::start(beast::http::request<beast::http::string_body> request) {
                             [self](beast::error_code) {});
       return;
     }
-    self->sendText("{\"type\":\"hello\",\"client\":" + std::to_string(self->id_) + "}");
+    self->sendText("{\"type\":\"hello\",\"client\":" + std::to_string(self->id_) + ",\"session\":" +
+                   jsonString(self->hub_.sessionId()) + "}");
     self->read();
   });
 }
@@ -51,7 +53,11 @@ void WsClient::read() {
 void WsClient::onRead(beast::error_code ec, size_t) {
   if (ec == websocket::error::message_too_big)
     return end("sent a message over " + std::to_string(hub_.limits().max_frame_bytes) + " bytes; closed");
-  if (ec) return end(ec == websocket::error::closed ? "closed" : ec.message());
+  // a tab closed or reloaded ends its connection one of these ways: a leave, not an error
+  if (ec == websocket::error::closed || ec == asio::error::eof || ec == asio::error::connection_reset ||
+      ec == asio::error::broken_pipe || ec == asio::error::not_connected)
+    return end("");
+  if (ec) return end(ec.message());
   const bool text = ws_.got_text();
   const std::string message = beast::buffers_to_string(buffer_.data());
   buffer_.consume(buffer_.size());
@@ -170,6 +176,7 @@ void WsClient::onWrite(beast::error_code ec) {
   write_deadline_.cancel();
   writing_ = false;
   writing_frame_.reset();
+  if (ec == asio::error::connection_reset || ec == asio::error::broken_pipe || ec == asio::error::not_connected) return end("");
   if (ec) return end("write failed: " + ec.message());
   pump();
 }
@@ -181,7 +188,7 @@ void WsClient::close() {
 }
 
 void WsClient::end(const std::string& why) {
-  if (id_ != 0 && !ended_) logLine("client " + std::to_string(id_) + ": " + why);
+  if (id_ != 0 && !ended_ && !why.empty()) logLine("client " + std::to_string(id_) + ": " + why);
   ended_ = true;
   if (id_ != 0) hub_.leave(id_);
   id_ = 0;

@@ -55,6 +55,7 @@ class WsClient : public std::enable_shared_from_this<WsClient> {
   void writeFrame(std::shared_ptr<const EncodedFrame> frame);
   void onWrite(boost::beast::error_code ec);
   void armWriteDeadline();
+  // this client is gone: `why` is logged (empty: an ordinary leave, a tab closed, not logged)
   void end(const std::string& why);
 
   boost::beast::websocket::stream<boost::beast::tcp_stream> ws_;

@@ -11,11 +11,12 @@ export function fail(message) {
 export const ok = (message) => console.log('ok: ' + message);
 export const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
-// starts `ambient serve SCENE --port 0 ARGS...` in `dir` with `env` (its log beside it, DIR.log);
-// resolves to { proc, url, base, token, log }
+// starts `ambient serve SCENE --port 0 ARGS...` (ARGS may name a --port of their own) in `dir`
+// with `env` (its log beside it, DIR.log); resolves to { proc, url, base, token, log }
 export function startServer(ambient, scene, dir, args = [], env = process.env) {
   fs.mkdirSync(dir, { recursive: true });
-  const proc = spawn(ambient, ['serve', scene, '--port', '0', ...args], { cwd: dir, env, stdio: ['ignore', 'pipe', 'pipe'] });
+  const port = args.includes('--port') ? [] : ['--port', '0'];
+  const proc = spawn(ambient, ['serve', scene, ...port, ...args], { cwd: dir, env, stdio: ['ignore', 'pipe', 'pipe'] });
   const logPath = dir + '.log';
   const log = fs.createWriteStream(logPath);
   proc.stderr.pipe(log);
@@ -57,12 +58,21 @@ export async function waitStatus(server, pred, ms = 20000) {
 // SIGTERM (or `signal`) by pid; resolves to { code, signal, ms } once it exited (SIGKILL after 10 s)
 export function stopServer(server, signal = 'SIGTERM') {
   return new Promise((resolve) => {
-    if (server.proc.exitCode !== null) return resolve({ code: server.proc.exitCode, ms: 0 });
+    if (server.proc.exitCode !== null || server.proc.signalCode !== null)
+      return resolve({ code: server.proc.exitCode, signal: server.proc.signalCode, ms: 0 });
     const t0 = Date.now();
     const kill = setTimeout(() => server.proc.kill('SIGKILL'), 10000);
     server.proc.once('exit', (code, signal) => { clearTimeout(kill); resolve({ code, signal, ms: Date.now() - t0 }); });
     server.proc.kill(signal);
   });
+}
+
+// a stop by `signal` (stopServer's result) was clean: the exit code of the signal (143 for
+// SIGTERM, 130 for SIGINT; not a crash on the way out) within a second
+export function checkStopped(r, signal = 'SIGTERM') {
+  const want = signal === 'SIGINT' ? 130 : 143;
+  if (r.code === want && r.ms <= 1000) ok(`${signal} stopped the server in ${r.ms} ms (exit ${r.code})`);
+  else fail(`${signal}: the server ended with exit ${r.code}${r.signal ? ' by ' + r.signal : ''} after ${r.ms} ms (expected ${want} within 1 s)`);
 }
 
 // the process' resident memory, kB

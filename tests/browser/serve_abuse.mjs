@@ -7,7 +7,7 @@
 // Usage: node serve_abuse.mjs AMBIENT SOURCE_DIR WORK_DIR
 import fs from 'node:fs';
 import net from 'node:net';
-import { fail, ok, rssKb, sleep, startServer, status, stopServer, waitStatus, withToken } from './lib.mjs';
+import { checkStopped, fail, ok, rssKb, sleep, startServer, status, stopServer, waitStatus, withToken } from './lib.mjs';
 import { text, wsConnect } from './ws_raw.mjs';
 
 const [ambient, src, work] = process.argv.slice(2);
@@ -131,7 +131,6 @@ try {
 } finally {
   slow.forEach((c) => c.stop());
   deaf.forEach((c) => { clearInterval(c.ping); c.socket.destroy(); });
-  const r = await stopServer(server);
-  if (r.ms > 1000) fail(`SIGTERM took ${r.ms} ms`);
+  checkStopped(await stopServer(server));
 }
 if (!process.exitCode) console.log('all checks passed');

@@ -5,8 +5,7 @@
 // VideoDecoder is missing; a decoder error falls back to JPEG. Usage: node serve_h264.mjs AMBIENT
 // SOURCE_DIR WORK_DIR
 import fs from 'node:fs';
-import { compareCanvas, fail, launchChromium, loadChromium, ok, startServer, status, waitSettled, waitStatus,
-         stopServer } from './lib.mjs';
+import { checkStopped, compareCanvas, fail, launchChromium, loadChromium, ok, startServer, status, stopServer, waitSettled, waitStatus } from './lib.mjs';
 
 const [ambient, src, work] = process.argv.slice(2);
 const chromium = await loadChromium();
@@ -145,6 +144,6 @@ try {
   fail(e.stack || String(e));
 } finally {
   if (browser) await browser.close();
-  await stopServer(server);
+  checkStopped(await stopServer(server));
 }
 if (!process.exitCode) console.log('all checks passed');

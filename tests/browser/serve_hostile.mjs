@@ -7,7 +7,7 @@
 // connects (so the checks would see a hole). Usage: node serve_hostile.mjs AMBIENT SOURCE_DIR WORK_DIR
 import fs from 'node:fs';
 import http from 'node:http';
-import { fail, launchChromium, loadChromium, ok, sleep, startServer, status, stopServer, waitStatus } from './lib.mjs';
+import { checkStopped, fail, launchChromium, loadChromium, ok, sleep, startServer, status, stopServer, waitStatus } from './lib.mjs';
 
 const [ambient, src, work] = process.argv.slice(2);
 const chromium = await loadChromium();
@@ -109,7 +109,6 @@ try {
 } finally {
   if (browser) await browser.close();
   if (attacker) attacker.close();
-  const r = await stopServer(server);
-  if (r.ms > 1000) fail(`SIGTERM took ${r.ms} ms`);
+  checkStopped(await stopServer(server));
 }
 if (!process.exitCode) console.log('all checks passed');

@@ -4,7 +4,7 @@
 // the JPEG tolerance; closing the tab leaves no client behind; SIGTERM stops the server within
 // a second. Usage: node serve_page.mjs AMBIENT SOURCE_DIR WORK_DIR [SCREENSHOT.png]
 import fs from 'node:fs';
-import { compareCanvas, fail, launchChromium, loadChromium, ok, startServer, status, waitSettled, waitStatus, stopServer } from './lib.mjs';
+import { checkStopped, compareCanvas, fail, launchChromium, loadChromium, ok, startServer, status, stopServer, waitSettled, waitStatus } from './lib.mjs';
 
 const [ambient, src, work, screenshotOut] = process.argv.slice(2);
 const chromium = await loadChromium();
@@ -84,8 +84,6 @@ try {
   fail(e.stack || String(e));
 } finally {
   if (browser) await browser.close();
-  const r = await stopServer(server);
-  if (r.ms > 1000) fail(`SIGTERM took ${r.ms} ms to stop the server`);
-  else ok(`SIGTERM stopped the server in ${r.ms} ms (exit ${r.code})`);
+  checkStopped(await stopServer(server));
 }
 if (!process.exitCode) console.log('all checks passed');

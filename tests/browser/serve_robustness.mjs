@@ -8,7 +8,7 @@
 import fs from 'node:fs';
 import net from 'node:net';
 import crypto from 'node:crypto';
-import { fail, ok, sleep, startServer, status, waitStatus, stopServer, rssKb } from './lib.mjs';
+import { checkStopped, fail, ok, rssKb, sleep, startServer, status, stopServer, waitStatus } from './lib.mjs';
 import { wsConnect, frame, text } from './ws_raw.mjs';
 
 const [ambient, src, work] = process.argv.slice(2);
@@ -207,8 +207,7 @@ try {
 } catch (e) {
   fail(e.stack || String(e));
 } finally {
-  const r = await stopServer(server);
-  if (r.ms > 1000) fail(`SIGTERM took ${r.ms} ms`);
+  checkStopped(await stopServer(server));
 }
 
 // a non-local bind: the token, or 403 for the page and the socket
@@ -228,8 +227,6 @@ try {
 } catch (e) {
   fail(e.stack || String(e));
 } finally {
-  const r = await stopServer(exposed, 'SIGINT');
-  if (r.ms <= 1000) ok(`SIGINT stopped the server in ${r.ms} ms (exit ${r.code})`);
-  else fail(`SIGINT took ${r.ms} ms`);
+  checkStopped(await stopServer(exposed, 'SIGINT'), 'SIGINT');
 }
 if (!process.exitCode) console.log('all checks passed');

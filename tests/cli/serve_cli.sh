@@ -52,6 +52,15 @@ code=$(curl -s -o /dev/null -w '%{http_code}' "${base}status?token=$secret")
 [ "$code" = 200 ] && pass "with the token: 200" || fail "with the token: $code"
 kill -TERM "$pid"; wait "$pid"
 
+# a port in use is a bad option (exit 2) that says how to pick a free one
+"$AMBIENT" serve "$SCENE" --port 0 --paused --no-token --out busy --exit-after 20 > busy.out 2> busy.err &
+busy=$!
+for _ in $(seq 100); do grep -q "open http" busy.out 2>/dev/null && break; sleep 0.1; done
+port=$(sed -n 's/^  open http:\/\/127.0.0.1:\([0-9]*\)\/.*/\1/p' busy.out)
+run port_in_use 2 "$AMBIENT" serve "$SCENE" --port "$port" --out busy2
+contains port_in_use port_in_use.err "Address already in use (--port 0 picks a free port)"
+kill -TERM "$busy"; wait "$busy"
+
 # --no-token serves anyone, with a warning
 "$AMBIENT" serve "$SCENE" --port 0 --paused --no-token --out open --exit-after 20 > open.out 2> open.err &
 pid=$!

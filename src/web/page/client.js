@@ -19,7 +19,7 @@
 
   // what tests and the benchmark read (window.ambient)
   // (codec: 'jpeg' or 'h264', the frames in use; videoFrames: those VideoDecoder gave)
-  const stats = { frames: 0, lastFrame: 0, width: 0, height: 0, ack: 0, connected: false, client: 0, files: [],
+  const stats = { frames: 0, lastFrame: 0, width: 0, height: 0, ack: 0, connected: false, client: 0, files: [], stale: false,
                   codec: '', videoFrames: 0, keyFrames: 0, fallback: '' };
   window.ambient = stats;
 
@@ -150,10 +150,24 @@
   function notice(json) {
     let m;
     try { m = JSON.parse(json); } catch (e) { return; }
-    if (m.type === 'hello') stats.client = m.client;
+    if (m.type === 'hello') hello(m);
     else if (m.type === 'ack') answer(m.id, 'ack', performance.now());
     else if (m.type === 'edit' && !m.ok) stateEl.textContent = m.key + ': ' + m.error;
     else if (m.type === 'files') showFiles(m.files);
+  }
+
+  // --- the session this page shows: a reconnect to a restarted server (a new session, maybe
+  // another scene) is not shown as if it were the same; the page says so and stays still
+  let sessionId = '';
+  function hello(m) {
+    stats.client = m.client;
+    if (!sessionId) sessionId = m.session;
+    if (m.session === sessionId) return;
+    stats.stale = true; stats.connected = false;
+    document.body.classList.add('offline');
+    stateEl.textContent = 'the server was restarted: this is a new session. Reload the page to see it.';
+    ws.onclose = null;
+    ws.close();
   }
 
   // --- downloads: the output directory's files; a new or rewritten one is offered first
@@ -232,6 +246,7 @@
     ws.binaryType = 'arraybuffer';
     ws.onopen = () => {
       stats.connected = true; stateEl.textContent = 'connected'; sentSize = ''; resize();
+      document.body.classList.remove('offline');
       if (decoder && decoder.state !== 'closed') decoder.close();
       decoder = null;  // a new connection starts with an IDR
       send('c ' + stats.codec);
@@ -239,7 +254,10 @@
     ws.onmessage = (e) => (typeof e.data === 'string' ? notice(e.data) : frame(e.data));
     ws.onclose = (e) => {
       stats.connected = false;
-      stateEl.textContent = 'disconnected' + (e.reason ? ' (' + e.reason + ')' : '') + '; reconnecting…';
+      // the picture is dimmed and the panels take no input: nothing looks live that is not
+      document.body.classList.add('offline');
+      stateEl.textContent = 'the server is gone' + (e.reason ? ' (' + e.reason + ')' : '') +
+                            '; reconnecting… (a restarted server has a new token: open the URL it prints)';
       setTimeout(connect, 1000);
     };
   }
