@@ -2,6 +2,7 @@
 // holonomic and accel readings.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "sim/beanie_metrics.h"
@@ -27,6 +28,22 @@ double xiBar(PlatformDrive drive, double omega, double M = 1) {
   const ForwardSpeedResult r = meanForwardSpeed(s, kTight, 400, 3, SpeedFrame::Platform, 0);
   EXPECT_TRUE(r.ok) << r.error;
   return r.xi_mean;
+}
+
+// how far the heading swings over [400, 800] s (rad, sampled every 0.5 s): bounded while the
+// beanie is locked in the band, growing without bound while it keeps turning
+double headingSwing(PlatformDrive drive, double omega, double M = 1) {
+  BeanieSystemSpec s = driven(drive, M);
+  s.platform.omega = omega;
+  BeanieRun run(s, kTight);
+  double lo = INFINITY, hi = -INFINITY;
+  for (double t = 400; t <= 800; t += 0.5) {
+    EXPECT_TRUE(run.advanceTo(t)) << run.status().message;
+    const double th = run.system().beanie(run.state(), 0).theta;
+    lo = std::min(lo, th);
+    hi = std::max(hi, th);
+  }
+  return hi - lo;
 }
 
 }  // namespace
@@ -87,13 +104,20 @@ TEST(BeanieServo, BeanieMotionDoesNotDependOnPlatformMass) {
 }
 
 TEST(BeanieHolonomic, UpperEdgeNear136AndDependsOnMass) {
-  // the band ends near 1.36 for M = 1, where the servo reading is still in its band
+  // ξ̄ cannot place this edge: below it ξ̄ falls smoothly to about 0.5 at ω = 1.35 (T = 400),
+  // inside the out-of-band noise |ξ̄| < 2.5. The heading can: inside the band it stays locked
+  // (it swings over less than 2 rad), outside it keeps turning (measured over [400, 800] s at
+  // M = 1: 1.84 rad at ω = 1.34, 1.96 at 1.35, 17.0 at 1.36, 25.3 at 1.37)
   EXPECT_GT(xiBar(PlatformDrive::Holonomic, 1.24), 5.0);
-  for (double w : {1.30, 1.33, 1.35}) EXPECT_GT(xiBar(PlatformDrive::Holonomic, w), 0.3) << w;
+  EXPECT_LT(headingSwing(PlatformDrive::Holonomic, 1.34), 2.5);
+  EXPECT_GT(headingSwing(PlatformDrive::Holonomic, 1.37), 10.0);
+  // the servo reading is still in its band there (its edge is √2)
+  EXPECT_LT(headingSwing(PlatformDrive::Servo, 1.37), 2.5);
   const double w_out = 1.4 + 1.0 / 350;  // the servo grid point 1.40286
   EXPECT_LT(std::abs(xiBar(PlatformDrive::Holonomic, w_out)), 2.5);
   EXPECT_GT(xiBar(PlatformDrive::Servo, w_out), 4.0);
-  // a heavier platform moves the band
+  // a heavier platform moves the edge down (M = 10: between 1.20 and 1.25)
+  EXPECT_GT(headingSwing(PlatformDrive::Holonomic, 1.30, 10.0), 10.0);
   EXPECT_LT(std::abs(xiBar(PlatformDrive::Holonomic, 1.24, 10.0)), 2.5);
 }
 
