@@ -89,3 +89,19 @@ TEST(VortexControl, VectorPdReachesTheSetPoint) {
   EXPECT_EQ(r.ejections, 50);
   EXPECT_LT(r.final_error, 0.15);
 }
+
+TEST(VortexControl, PdHasNoIntegralTermAndEachEjectionAddsFourRealStates) {
+  // the thesis calls its law "PID", but it is PD. A body too heavy to move keeps a constant
+  // error e = |z_d| = √2 and ė = 0, so every command must stay Γ = K_p e; an integral term
+  // would make it grow with each ejection. Each ejection adds two vortices: four real states.
+  VortexSystemSpec s;
+  s.body.m = 1e12;   // kg/m: U stays below 1e-12 m/s
+  s.ejection.controller = EjectionController::Pd;
+  s.ejection.count = 10;
+  VortexRun run(s, {1e-8, 1e-10});
+  ASSERT_TRUE(run.advanceTo(10.5)) << run.status().message;
+  ASSERT_EQ(run.ejections().size(), 10u);
+  for (const EjectionRecord& e : run.ejections())
+    EXPECT_NEAR(e.gamma, 0.25 * std::sqrt(2.0), 1e-9) << "t = " << e.t;
+  EXPECT_EQ(run.state().x().size() + run.state().y().size(), 4u * 10u);
+}
