@@ -22,7 +22,7 @@ struct BeanieMomenta {
 
 // Their rates from the corrected eq. 3.16, with W = J_RW − B φ̇:
 //   θ̇ = ((m+M) W − m a J_Y)/d,  J̇_LT = m θ̇ (M a W + (B+C) J_Y)/d,  J̇_RW = −a θ̇ J_LT,
-//   J̇_X = θ̇ J_Y,  J̇_Y = −θ̇ J_X  (the printed J̇_X has the wrong sign).
+//   J̇_X = θ̇ J_Y,  J̇_Y = −θ̇ J_X  (the printed J̇_X has the wrong sign on its (m+M) W term).
 struct MomentumRates {
   double thetad = 0;
   double J_LT = 0, J_RW = 0, J_X = 0, J_Y = 0;  // time derivatives

@@ -131,8 +131,9 @@ class VortexState {
   // Inertial fluid velocity u + i v at a world point outside the body; inside (|z| < R) the rigid
   // body velocity U + i θ̇_c (z − z_c).
   std::complex<double> fluidVelocity(std::complex<double> z_world) const;
-  // ψ = Im w in the frame translating with the body (its rotation does not move an ideal fluid
-  // around a circle), so |z| = R is a streamline; contours of ψ are the streamlines. O(N).
+  // ψ = Im(w − conj(U) z): the stream function in the frame translating with the body (Im w
+  // alone is not constant on |z| = R; the body's rotation does not move an ideal fluid round a
+  // circle). |z| = R is a streamline; contours of ψ are the streamlines. O(N).
   double streamFunction(std::complex<double> z_world) const;
   // min over k of |z_k| − R (inf if there are no vortices), and the 0-based vortex attaining it.
   double minGap(int* which = nullptr) const;
