@@ -28,20 +28,20 @@ VortexSystemSpec threeVortices() {
 
 }  // namespace
 
-TEST(VortexRun, EnergyAndImpulseAreConservedBetweenEjections) {
+// (the impulse is checked from finite differences of the path in vortex_newton_test: the
+// stored impulse L gives U = (L - P_v)/c, so recomputing L from U would check nothing)
+TEST(VortexRun, EnergyIsConservedAndTheSpinConstantBetweenEjections) {
   VortexRun run(threeVortices(), kTight);
   const VortexDiagnostics d0 = run.state().diagnostics();
-  double dE = 0, dL = 0, moved = 0;
+  double dE = 0, moved = 0;
   for (int i = 1; i <= 200; ++i) {
     ASSERT_TRUE(run.advanceTo(0.1 * i)) << run.status().message;
     const VortexDiagnostics d = run.state().diagnostics();
     dE = std::max(dE, std::abs(d.energy - d0.energy));
-    dL = std::max(dL, std::abs(C(d.Lx - d0.Lx, d.Ly - d0.Ly)));
     moved = std::max(moved, std::abs(run.state().centre()));
   }
   EXPECT_GT(moved, 0.5);   // the body really moved and U changed along the way
   EXPECT_LT(dE, 1e-9);
-  EXPECT_LT(dL, 1e-9);
   EXPECT_NEAR(run.state().heading(), 0.3 * 20.0, 1e-9);   // no torque: constant spin
 }
 
