@@ -236,7 +236,7 @@ void checkStillOptions(const scene::SceneSpec& spec, const RenderArgs& args, Out
 
 int runRender(const RenderArgs& args) {
   const OutputKind kind = outputKind(args.output);
-  const scene::SceneDocument doc(args.scene);
+  const scene::SceneDocument doc(args.scene, scene::SpecUse::Frames);
   scene::SceneSpec spec = specFor(doc, args);
   // H.264 in yuv420p needs even sizes: round up and say so
   if (kind == OutputKind::Video && (spec.render.width % 2 || spec.render.height % 2)) {

@@ -13,7 +13,7 @@ namespace ambient::app {
 
 int runServe(const ServeArgs& args) {
   // a bad scene or option is reported before anything is created
-  scene::loadScene(args.scene, args.sets);
+  scene::loadScene(args.scene, args.sets, scene::SpecUse::Frames);
   web::ServerOptions o;
   try {
     o.config.access = web::makeAccess(args.bind, args.token);

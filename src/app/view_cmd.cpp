@@ -23,7 +23,7 @@ int noDisplay(const std::string& why) {
 
 int runView(const ViewArgs& args) {
   // a bad scene is reported as such, display or not
-  scene::loadScene(args.scene, args.sets);
+  scene::loadScene(args.scene, args.sets, scene::SpecUse::Frames);
   const char* display = std::getenv("DISPLAY");
   const char* wayland = std::getenv("WAYLAND_DISPLAY");
   if ((!display || !*display) && (!wayland || !*wayland)) return noDisplay("DISPLAY is not set");

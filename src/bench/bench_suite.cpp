@@ -156,7 +156,7 @@ long simulateFrames(const scene::SceneSpec& spec, const Timeline& tl, int frames
 
 void benchRender(const BenchOptions& a, const RenderVideo& render) {
   const std::string scene = a.scene;
-  const scene::SceneSpec spec = scene::loadScene(scene, sizeOverrides(a));
+  const scene::SceneSpec spec = scene::loadScene(scene, sizeOverrides(a), scene::SpecUse::Frames);
   const int frames = std::min(a.frames, Timeline::of(spec).frames);
   std::printf("render: %s, %d frames at %dx%d, 30 fps, preset %s, crf %d, best of %d\n",
               scene.c_str(), frames, a.width, a.height, a.preset.c_str(), a.crf, a.repeat);

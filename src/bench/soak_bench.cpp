@@ -63,7 +63,7 @@ class SoakReport {
 }  // namespace
 
 bool benchSoak(const SoakOptions& o) {
-  const scene::SceneSpec spec = scene::loadScene(o.scene, soakOverrides(o));
+  const scene::SceneSpec spec = scene::loadScene(o.scene, soakOverrides(o), scene::SpecUse::Frames);
   const study::Timeline tl = study::Timeline::of(spec);
   std::printf("soak: %s, %g s of video at %dx%d, %g fps: %d frames\n", o.scene.c_str(), o.video_s,
               spec.render.width, spec.render.height, spec.render.fps, tl.frames);

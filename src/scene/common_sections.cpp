@@ -63,9 +63,11 @@ std::string count(double n) {
   return buf;
 }
 
-// the video's frames (duration, or t_end when duration is 0, times fps), and a --sweep value's
-// frames (sweep_seconds times fps), within kMaxFrames
-void checkFrameCount(Section& s, const SceneSpec& spec) {
+}  // namespace
+
+void checkFrameCount(Section& top, const SceneSpec& spec) {
+  // located at [render]'s keys, as when the section read them
+  Section s = top.table("render");
   const RenderSpec& r = spec.render;
   const double seconds = r.duration > 0 ? r.duration : spec.simulate.t_end;
   const double frames = seconds * r.fps + 1;
@@ -84,8 +86,6 @@ void checkFrameCount(Section& s, const SceneSpec& spec) {
                                 count(r.fps) + " fps, more than the " + limit);
 }
 
-}  // namespace
-
 void readRender(Section& top, SceneSpec& spec) {
   Section s = top.table("render");
   RenderSpec& r = spec.render;
@@ -103,7 +103,6 @@ void readRender(Section& top, SceneSpec& spec) {
   r.png = s.choice("png", "fast", {"fast", "small"}) == "small" ? PngLevel::Small : PngLevel::Fast;
   r.scale = s.number("scale", r.scale, Range::Positive);
   r.sweep_seconds = s.number("sweep_seconds", r.sweep_seconds, Range::Positive);
-  checkFrameCount(s, spec);
   s.finish();
 }
 

@@ -15,6 +15,7 @@ namespace ambient::scene {
 struct SceneDocument::Impl {
   std::string path;
   toml::table root;
+  SpecUse use = SpecUse::Data;
 };
 
 namespace {
@@ -132,8 +133,9 @@ std::string sourceContext(const std::string& text, int line, int column) {
 
 SceneDocument::SceneDocument() : impl_(std::make_unique<Impl>()) {}
 
-SceneDocument::SceneDocument(const std::string& path) : SceneDocument() {
+SceneDocument::SceneDocument(const std::string& path, SpecUse use) : SceneDocument() {
   impl_->path = path;
+  impl_->use = use;
   // a directory opens as an empty stream on Linux: say what it is
   if (std::filesystem::is_directory(path))
     throw SceneError(path + ": is a directory, not a scene file (give a .toml file)");
@@ -144,9 +146,10 @@ SceneDocument::SceneDocument(const std::string& path) : SceneDocument() {
   parse(text.str());
 }
 
-SceneDocument SceneDocument::fromText(const std::string& path, const std::string& text) {
+SceneDocument SceneDocument::fromText(const std::string& path, const std::string& text, SpecUse use) {
   SceneDocument doc;
   doc.impl_->path = path;
+  doc.impl_->use = use;
   doc.parse(text);
   return doc;
 }
@@ -180,6 +183,8 @@ SceneSpec SceneDocument::spec(const std::vector<std::string>& overrides) const {
   spec.path = impl_->path;
   spec.overrides = overrides;
   readScene(top, spec);
+  // a video's length in frames matters only to what makes them
+  if (impl_->use == SpecUse::Frames) checkFrameCount(top, spec);
   top.finish();
   return spec;
 }
@@ -193,8 +198,8 @@ std::string SceneDocument::text(const std::vector<std::string>& overrides) const
   return out.str();
 }
 
-SceneSpec loadScene(const std::string& path, const std::vector<std::string>& overrides) {
-  return SceneDocument(path).spec(overrides);
+SceneSpec loadScene(const std::string& path, const std::vector<std::string>& overrides, SpecUse use) {
+  return SceneDocument(path, use).spec(overrides);
 }
 
 }  // namespace ambient::scene

@@ -9,13 +9,20 @@
 
 namespace ambient::scene {
 
+// What a document's specs are for. Frames: the commands that make a frame for every 1/fps s of
+// video (render, view, serve: their memory and time grow with it) also refuse a video of more
+// than kMaxFrames (scene/limits.h), at the key that sets its length. Data: simulate and sweep,
+// which write tables, simulate any t_end (their own limits: rows, sweep points).
+enum class SpecUse { Data, Frames };
+
 // A parsed scene file, kept so that sweeps can build one spec per point cheaply.
 class SceneDocument {
  public:
   // Parses `path`. Throws SceneError ("path:line:col: ...") for unreadable or invalid TOML.
-  explicit SceneDocument(const std::string& path);
+  explicit SceneDocument(const std::string& path, SpecUse use = SpecUse::Data);
   // Parses `text` as the contents of a file named `path` (errors name it): tests, fuzzing.
-  static SceneDocument fromText(const std::string& path, const std::string& text);
+  static SceneDocument fromText(const std::string& path, const std::string& text,
+                                SpecUse use = SpecUse::Data);
   ~SceneDocument();
   SceneDocument(SceneDocument&&) noexcept;
 
@@ -38,7 +45,8 @@ class SceneDocument {
   std::unique_ptr<Impl> impl_;
 };
 
-// SceneDocument(path).spec(overrides)
-SceneSpec loadScene(const std::string& path, const std::vector<std::string>& overrides = {});
+// SceneDocument(path, use).spec(overrides)
+SceneSpec loadScene(const std::string& path, const std::vector<std::string>& overrides = {},
+                    SpecUse use = SpecUse::Data);
 
 }  // namespace ambient::scene

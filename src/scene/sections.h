@@ -19,5 +19,8 @@ void readRender(Section& top, SceneSpec& spec);
 void readView(Section& top, SceneSpec& spec);
 void readSweep(Section& top, SceneSpec& spec);
 void readFigure(Section& top, SceneSpec& spec);
+// [render]'s video (duration, or t_end when it is 0, times fps) and a --sweep value's frames
+// (sweep_seconds times fps) within kMaxFrames; SpecUse::Frames documents only (load_scene.h)
+void checkFrameCount(Section& top, const SceneSpec& spec);
 
 }  // namespace ambient::scene

@@ -39,7 +39,7 @@ bool sameGrid(const Timeline& a, const Timeline& b) {
 }  // namespace
 
 Session::Session(const SessionOptions& o)
-    : doc_(std::make_shared<scene::SceneDocument>(o.scene)), scene_path_(o.scene), edits_(o.sets), width_(o.width), height_(o.height),
+    : doc_(std::make_shared<scene::SceneDocument>(o.scene, scene::SpecUse::Frames)), scene_path_(o.scene), edits_(o.sets), width_(o.width), height_(o.height),
       ui_scale_(o.ui_scale), export_dir_(o.export_dir), esc_quits_(o.esc_quits) {
   std::lock_guard lock(imguiLock());
   spec_ = doc_->spec(edits_.overrides());
@@ -167,7 +167,7 @@ bool Session::reloadIfChanged() {
   if (t == file_time_) return false;
   file_time_ = t;
   try {
-    auto doc = std::make_shared<scene::SceneDocument>(scene_path_);
+    auto doc = std::make_shared<scene::SceneDocument>(scene_path_, scene::SpecUse::Frames);
     scene::SceneSpec spec = doc->spec(edits_.overrides());
     doc_ = std::move(doc);
     reload_error_.clear();

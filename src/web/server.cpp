@@ -75,7 +75,7 @@ std::string serverUrl(const Access& access, int port) {
 }
 
 int runServer(const ServerOptions& o) {
-  scene::loadScene(o.session.scene, o.session.sets);  // a bad scene fails before listening
+  scene::loadScene(o.session.scene, o.session.sets, scene::SpecUse::Frames);  // a bad scene fails before listening
   SharedState state;
   asio::io_context io(1);
   Hub hub(state, o.config.limits);

@@ -74,7 +74,7 @@ void sessionLoop(const viewer::SessionOptions& options, Exchange& x, std::atomic
 
 int runWindow(const viewer::SessionOptions& session_options, const WindowOptions& options) {
   // a bad scene fails before any window opens
-  scene::loadScene(session_options.scene, session_options.sets);
+  scene::loadScene(session_options.scene, session_options.sets, scene::SpecUse::Frames);
   if (!glfwInit()) throw NoDisplayError("no display to open a window on");
   struct Terminate {
     ~Terminate() { glfwTerminate(); }

@@ -28,6 +28,8 @@ ambient_cli(misleading_messages misleading_messages.sh)
 ambient_cli(ignored_options ignored_options.sh)
 ambient_cli(colour_names colour_names.sh)
 ambient_cli(limits limits.sh)
+# long runs: simulate and sweep them, render and view refuse their frames
+ambient_cli(long_runs long_runs.sh)
 ambient_cli(faults faults.sh)
 # vector figures: SCENE, the lowest PSNR (dB) of the pdftoppm raster against the PNG, labels
 ambient_cli(vector_fig3_5 vector_figure.sh fig3_5_frequency_response 28

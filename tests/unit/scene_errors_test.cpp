@@ -55,11 +55,12 @@ class SceneErrorsTest : public ambient::testing::TempDirTest {
  protected:
 
   // the message of the SceneError that loading `text` throws ("" and a failure if none)
-  std::string error(const std::string& text, const std::vector<std::string>& sets = {}) {
+  std::string error(const std::string& text, const std::vector<std::string>& sets = {},
+                    ambient::scene::SpecUse use = ambient::scene::SpecUse::Data) {
     path_ = (dir_ / "bad.toml").string();
     std::ofstream(path_) << text;
     try {
-      loadScene(path_, sets);
+      loadScene(path_, sets, use);
     } catch (const SceneError& e) {
       return e.what();
     }
@@ -336,17 +337,27 @@ TEST_F(SceneErrorsTest, SetIndexIntoMissingArray) {
   EXPECT_TRUE(has(e, "no [[vortex]] 1"));
 }
 
-// sizes that multiply are refused at their key, naming the limit (scene/limits.h)
+// sizes that multiply are refused at their key, naming the limit (scene/limits.h): frames where
+// frames are made (SpecUse::Frames: render, view, serve)
 TEST_F(SceneErrorsTest, FrameCountLimit) {
-  std::string e = error(kGood, {"render.duration=99999999999"});
+  const auto frames = ambient::scene::SpecUse::Frames;
+  std::string e = error(kGood, {"render.duration=99999999999"}, frames);
   EXPECT_EQ(e.rfind("--set render.duration=99999999999: ", 0), 0u) << e;
   EXPECT_TRUE(has(e, "3e+12 frames at 30 fps, more than the 100000 frames ambient renders"));
   // the limit itself passes: 3333 s at 30 fps is 99991 frames
   std::ofstream(file("ok.toml")) << kGood;
-  EXPECT_NO_THROW(loadScene(file("ok.toml"), {"render.duration=3333"}));
-  e = error(kGood, {"render.fps=240", "simulate.t_end=1000"});
+  EXPECT_NO_THROW(loadScene(file("ok.toml"), {"render.duration=3333"}, frames));
+  e = error(kGood, {"render.fps=240", "simulate.t_end=1000"}, frames);
   EXPECT_TRUE(has(e, "[simulate] t_end = 1000 s plays as 240001 frames at 240 fps")) << e;
   EXPECT_TRUE(has(e, "set 'duration' in [render]")) << e;
+}
+
+// a table of a long run (simulate, sweep) makes no frames: no frame limit
+TEST_F(SceneErrorsTest, NoFrameLimitForData) {
+  std::ofstream(file("long.toml")) << kGood;
+  const auto spec = loadScene(file("long.toml"), {"simulate.t_end=8000", "render.sweep_seconds=1e9"});
+  EXPECT_EQ(spec.simulate.t_end, 8000);
+  EXPECT_EQ(spec.render.sweep_seconds, 1e9);
 }
 
 TEST_F(SceneErrorsTest, SweepPointLimit) {
