@@ -4,6 +4,7 @@
 
 #include "app/commands.h"
 #include "app/errors.h"
+#include "app/signals.h"
 #include "scene/load_scene.h"
 #include "window/view_window.h"
 
@@ -38,7 +39,9 @@ int runView(const ViewArgs& args) {
   w.exit_after = args.exit_after;
   w.screenshot = args.screenshot;
   try {
-    return window::runWindow(s, w);
+    const int code = window::runWindow(s, w);
+    // SIGINT / SIGTERM closed the window: 128 + the signal, as every command
+    return stopRequested() ? 128 + stopSignal() : code;
   } catch (const window::NoDisplayError& e) {
     return noDisplay(e.what());
   }

@@ -3,10 +3,12 @@
 
 #include <algorithm>
 
+#include "sim/stop.h"
+
 namespace ambient::viewer {
 
 SimWorker::SimWorker(History& history)
-    : history_(history), thread_(std::make_unique<LatestJobThread<Job>>([this](const Job& job) { run(job); })) {}
+    : history_(history), thread_(std::make_unique<LatestJobThread<Job>>([this](const Job& job) { runUnlessStopped(job); })) {}
 
 SimWorker::~SimWorker() {
   latest_ = -1;  // makes a running job stale
@@ -23,6 +25,16 @@ void SimWorker::branch(std::vector<RunSegment> segments, long generation, long k
   history_.branch(generation, keep);
   latest_ = generation;
   thread_->post(Job{std::move(segments), generation, keep});
+}
+
+void SimWorker::runUnlessStopped(const Job& job) {
+  // a stop request (SIGINT/SIGTERM, sim/stop.h) ends the run between two steps; Stopped must
+  // not leave the thread (std::terminate), the front-end sees the request and exits itself
+  try {
+    run(job);
+  } catch (const sim::Stopped& e) {
+    history_.finish(job.generation, e.what());
+  }
 }
 
 void SimWorker::run(const Job& job) {

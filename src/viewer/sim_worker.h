@@ -43,6 +43,7 @@ class SimWorker {
     long generation;
     long keep = 0;  // samples the history holds already
   };
+  void runUnlessStopped(const Job& job);  // run, ended by a stop request
   void run(const Job& job);
 
   History& history_;

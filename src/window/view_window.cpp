@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "image/png.h"
+#include "sim/stop.h"
 #include "window/glfw_input.h"
 #include "window/window_gl.h"
 
@@ -100,9 +101,11 @@ int runWindow(const viewer::SessionOptions& session_options, const WindowOptions
   std::atomic<bool> started{false};
   std::thread session([&] { sessionLoop(so, x, started); });
 
+  // the wait returns at least every 50 ms, so a stop request (SIGINT/SIGTERM, sim/stop.h) is
+  // seen within that: the handler only sets a flag, and no X event comes with it
   const auto t0 = Clock::now();
   image::Image shown;
-  while (!x.quit && !glfwWindowShouldClose(window)) {
+  while (!x.quit && !glfwWindowShouldClose(window) && !sim::stopRequested()) {
     glfwWaitEventsTimeout(0.05);
     if (options.exit_after > 0 && std::chrono::duration<double>(Clock::now() - t0).count() > options.exit_after) break;
     {
@@ -122,6 +125,8 @@ int runWindow(const viewer::SessionOptions& session_options, const WindowOptions
   session.join();
   glfwDestroyWindow(window);
   if (x.error) std::rethrow_exception(x.error);
+  // stopped by a signal: nothing more is written
+  if (sim::stopRequested()) return 0;
   if (!options.screenshot.empty() && !shown.empty()) image::writePng(shown, options.screenshot);
   return 0;
 }

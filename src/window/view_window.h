@@ -20,7 +20,8 @@ struct WindowOptions {
   std::string screenshot;     // write the session's last image here as PNG on exit
 };
 
-// Opens the window, runs until it is closed (or Esc, or exit_after) and returns 0.
+// Opens the window, runs until it is closed (or Esc, or exit_after, or a stop request:
+// sim/stop.h, then without the screenshot) and returns 0.
 // Throws NoDisplayError, scene::SceneError (before the window opens) and render::RenderError.
 int runWindow(const viewer::SessionOptions& session, const WindowOptions& options);
 
