@@ -14,5 +14,7 @@ namespace ambient::viewer {
 void placeWindow(const Session& session, float x, float y, float w, float h);
 // The rectangle of the last item, in image px, under `key`.
 void noteItem(Session& session, const std::string& key);
+// The rectangle of the current window (title bar included), in image px, under `key`.
+void noteWindow(Session& session, const std::string& key);
 
 }  // namespace ambient::viewer

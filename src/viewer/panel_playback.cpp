@@ -38,9 +38,6 @@ void timeline(Session& session, Playback& pb) {
   const double rtf = pb.playing() ? pb.speed() * pb.pace() : 0;
   ImGui::Text("t = %.3f s   frame %d / %d   %.2fx real time   simulated to %.2f s%s", pb.time(), pb.frameIndex(),
               pb.timeline().frames - 1, rtf, st.simulated_t, st.complete ? "" : " (running)");
-  if (!st.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", st.error.c_str());
-  if (!session.reloadError().empty())
-    ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "reload failed, the last good scene stays: %s", session.reloadError().c_str());
 }
 
 void exportRow(Session& session) {
@@ -48,6 +45,7 @@ void exportRow(Session& session) {
   auto& buffer = session.exportStem();
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 10);
   ImGui::InputText("##stem", buffer.data(), buffer.size());
+  noteItem(session, "export.stem");
   ImGui::SameLine();
   try {
     if (ImGui::Button("Save PNG")) {
@@ -71,11 +69,39 @@ void exportRow(Session& session) {
   } else if (ImGui::Button("Render MP4")) {
     session.startVideo(session.exportPath(".mp4"));
   }
+  noteItem(session, "export.mp4");
   const std::string msg = v.result.empty() ? session.message() : v.result;
   if (!msg.empty()) {
     ImGui::SameLine();
     ImGui::TextUnformatted(msg.c_str());
   }
+}
+
+// What went wrong (the run's error, a scene file that did not reload), in full: red text wrapped
+// at the Playback panel's width in a box against it, above when the panel is in the lower half
+// of the image, else below, so the panel's rows (the export row among them) keep their place.
+void drawProblems(Session& session, ImVec2 panel_pos, ImVec2 panel_size) {
+  const HistoryStatus st = session.status();
+  if (st.error.empty() && session.reloadError().empty()) return;
+  const float gap = ImGui::GetFontSize() / 3;
+  const bool above = panel_pos.y > 0.5f * ImGui::GetIO().DisplaySize.y;
+  const ImVec2 at(panel_pos.x, above ? panel_pos.y - gap : panel_pos.y + panel_size.y + gap);
+  ImGui::SetNextWindowPos(at, ImGuiCond_Always, ImVec2(0, above ? 1 : 0));
+  ImGui::SetNextWindowSize(ImVec2(panel_size.x, 0), ImGuiCond_Always);  // 0: as high as the text
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
+                                 ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
+                                 ImGuiWindowFlags_NoNav;
+  if (ImGui::Begin("##problems", nullptr, flags)) {
+    noteWindow(session, "window.problems");
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.4f, 0.3f, 1));
+    if (!st.error.empty()) ImGui::TextWrapped("%s", st.error.c_str());
+    if (!session.reloadError().empty()) {
+      ImGui::TextWrapped("reload failed, the last good scene stays: %s", session.reloadError().c_str());
+      noteItem(session, "reload.error");
+    }
+    ImGui::PopStyleColor();
+  }
+  ImGui::End();
 }
 
 }  // namespace
@@ -84,13 +110,17 @@ void drawPlaybackPanel(Session& session) {
   const float s = ImGui::GetFontSize() / 15;
   const float w = ImGui::GetIO().DisplaySize.x - 650 * s;
   placeWindow(session, 320 * s, -10 * s, std::max(w, 400 * s), 128 * s);
-  if (ImGui::Begin("Playback")) {
+  const bool open = ImGui::Begin("Playback");
+  noteWindow(session, "window.playback");
+  const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+  if (open) {
     Playback& pb = session.playback();
     transport(session, pb);
     timeline(session, pb);
     exportRow(session);
   }
   ImGui::End();
+  drawProblems(session, pos, size);
 }
 
 }  // namespace ambient::viewer

@@ -46,6 +46,11 @@ void noteItem(Session& session, const std::string& key) {
   session.noteWidget(key, {a.x, a.y, b.x - a.x, b.y - a.y});
 }
 
+void noteWindow(Session& session, const std::string& key) {
+  const ImVec2 p = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+  session.noteWidget(key, {p.x, p.y, size.x, size.y});
+}
+
 namespace {
 // the Esc row only where Esc closes something (the window, not a served page)
 bool listed(const Control& c, bool esc_quits) { return esc_quits || std::string(c.keys) != "Esc"; }

@@ -166,6 +166,7 @@ bool Session::reloadIfChanged() {
   const auto t = fileTime(scene_path_);
   if (t == file_time_) return false;
   file_time_ = t;
+  ++reloads_;  // news for the panels, paused or not (needsRender)
   try {
     auto doc = std::make_shared<scene::SceneDocument>(scene_path_, scene::SpecUse::Frames);
     scene::SceneSpec spec = doc->spec(edits_.overrides());
@@ -175,18 +176,20 @@ bool Session::reloadIfChanged() {
     message_ = "reloaded " + scene_path_;
   } catch (const scene::SceneError& e) {
     reload_error_ = e.what();
+    message_.clear();  // no longer "reloaded"
   }
   return true;
 }
 
-bool Session::needsRender() const {
+Session::RenderStamp Session::stampNow() const {
   // anything that can change the picture or the panels since the last frame
   const HistoryStatus st = history_.status();
   const auto v = video_.progress();
-  const RenderStamp now{events_, generation_, st.samples, st.complete, playback_->time(), playback_->playing(),
-                        v.running, v.done, width_, height_};
-  return settle_ > 0 || !(now == stamp_);
+  return RenderStamp{events_, reloads_, generation_, st.samples, st.complete, playback_->time(),
+                     playback_->playing(), v.running, v.done, width_, height_};
 }
+
+bool Session::needsRender() const { return settle_ > 0 || !(stampNow() == stamp_); }
 
 // --- input
 
@@ -386,10 +389,7 @@ const image::Image& Session::render() {
   ui_layer_->draw();
   if (image_.width != width_ || image_.height != height_) image_ = image::Image(width_, height_);
   target_->readPixels(image_.rgba.data());
-  const HistoryStatus st = history_.status();
-  const auto v = video_.progress();
-  const RenderStamp now{events_, generation_, st.samples, st.complete, playback_->time(), playback_->playing(),
-                        v.running, v.done, width_, height_};
+  const RenderStamp now = stampNow();
   // a few more frames after a change: ImGui settles some interactions over two or three frames
   settle_ = now == stamp_ ? std::max(0, settle_ - 1) : 3;
   stamp_ = now;

@@ -73,8 +73,9 @@ class Session {
   // Whether render() would show anything new (input, playing, simulation or export progress);
   // a front-end may skip idle frames.
   bool needsRender() const;
-  // Reloads the scene file if it changed on disk (tick() checks twice a second). The edits and
-  // the camera stay; a file that does not load leaves the last good scene (reloadError says why).
+  // Reloads the scene file if it changed on disk (tick() checks twice a second, playing or
+  // paused). The edits and the camera stay; a file that does not load leaves the last good
+  // scene (reloadError says why, and the Playback panel shows it at once).
   bool reloadIfChanged();
   const std::string& reloadError() const { return reload_error_; }
   int width() const { return width_; }
@@ -242,15 +243,17 @@ class Session {
   std::optional<std::array<float, 4>> plot_window_, plot_rect_;
   // what the last frame showed, for needsRender
   struct RenderStamp {
-    long events = -1, generation = -1, samples = -1;
+    long events = -1, reloads = -1, generation = -1, samples = -1;
     bool complete = false;
     double t = -1;
     bool playing = false, exporting = false;
     int exported = 0, width = 0, height = 0;
     bool operator==(const RenderStamp&) const = default;
   };
+  RenderStamp stampNow() const;
   RenderStamp stamp_;
   long events_ = 0;
+  long reloads_ = 0;  // changes of the scene file seen, loaded or not
   int settle_ = 0;
   std::filesystem::file_time_type file_time_{};
   double since_file_check_ = 0;  // s of wall time

@@ -2,6 +2,8 @@
 // pixels; the PNG and the background MP4 with progress and cancel.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -101,6 +103,16 @@ TEST_F(SessionExport, TheVideoRendersInTheBackgroundAndCanBeCancelled) {
   EXPECT_FALSE(std::filesystem::exists(file("b.mp4")));
 }
 
+// replaces `from` by `to` in the file at `path`, with a later modification time
+void rewrite(const std::string& path, const std::string& from, const std::string& to) {
+  std::ifstream in(path);
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  in.close();
+  text.replace(text.find(from), from.size(), to);
+  std::ofstream(path) << text;
+  std::filesystem::last_write_time(path, std::filesystem::last_write_time(path) + std::chrono::seconds(2));
+}
+
 TEST_F(SessionExport, AChangedSceneFileIsReloadedAndABrokenOneKeepsTheLastGoodScene) {
   // a copy of the default scene, edited on disk while the session runs
   namespace fs = std::filesystem;
@@ -116,15 +128,7 @@ TEST_F(SessionExport, AChangedSceneFileIsReloadedAndABrokenOneKeepsTheLastGoodSc
   const long gen = live.generation();
 
   // rewrite phi = 1.0 as 0.5, with a later modification time
-  auto rewrite = [&](const std::string& from, const std::string& to) {
-    std::ifstream in(path);
-    std::string text((std::istreambuf_iterator<char>(in)), {});
-    in.close();
-    text.replace(text.find(from), from.size(), to);
-    std::ofstream(path) << text;
-    fs::last_write_time(path, fs::last_write_time(path) + std::chrono::seconds(2));
-  };
-  rewrite("phi = 1.0", "phi = 0.5");
+  rewrite(path, "phi = 1.0", "phi = 0.5");
   EXPECT_TRUE(live.reloadIfChanged());
   EXPECT_EQ(live.spec().beanie().starts[0].phi, 0.5);
   EXPECT_EQ(live.spec().view.camera.span, 9);  // the edits stay
@@ -132,13 +136,63 @@ TEST_F(SessionExport, AChangedSceneFileIsReloadedAndABrokenOneKeepsTheLastGoodSc
   EXPECT_TRUE(live.reloadError().empty());
 
   // a broken file: its error is shown, the scene and its run stay
-  rewrite("phi = 0.5", "phi = \"half\"");
+  rewrite(path, "phi = 0.5", "phi = \"half\"");
   const long good = live.generation();
   EXPECT_TRUE(live.reloadIfChanged());
   EXPECT_NE(live.reloadError().find("phi"), std::string::npos) << live.reloadError();
   EXPECT_EQ(live.spec().beanie().starts[0].phi, 0.5);
   EXPECT_EQ(live.generation(), good);
   frames(live, 3);
+}
+
+// rectangle `inner` (x, y, w, h px) lies within `outer`
+bool inside(const std::array<float, 4>& inner, const std::array<float, 4>& outer) {
+  return inner[0] >= outer[0] && inner[1] >= outer[1] && inner[0] + inner[2] <= outer[0] + outer[2] &&
+         inner[1] + inner[3] <= outer[1] + outer[3];
+}
+
+TEST_F(SessionExport, ABrokenSceneFileIsShownAtOnceWhilePausedWithTheExportRowInReach) {
+  // a paused session with its run complete has nothing new to draw (a window shows no frame)
+  namespace fs = std::filesystem;
+  const std::string path = file("scene.toml");
+  fs::copy_file(scenePath("beanie_passive.toml"), path);
+  SessionOptions o = options("beanie_passive.toml");
+  o.scene = path;
+  o.width = 1280;  // the panels' default layout
+  o.height = 720;
+  Session s(o);
+  // a good change on disk first: reloaded, and the status says so
+  rewrite(path, "M = 1.0", "M = 1.5");
+  s.tick(0.6);
+  ASSERT_EQ(s.message(), "reloaded " + path);
+  ASSERT_TRUE(s.waitForSimulation(60));
+  const image::Image before = frames(s, 5);
+  ASSERT_FALSE(s.needsRender());
+
+  // the file broken on disk, then one tick past the reload check (0.5 s), still paused
+  rewrite(path, "M = 1.5", "M = \"heavy\"");
+  s.tick(0.6);
+  EXPECT_FALSE(s.playback().playing());
+  EXPECT_NE(s.reloadError().find("'M' in [platform] must be a number"), std::string::npos) << s.reloadError();
+  EXPECT_EQ(s.message().find("reloaded"), std::string::npos) << s.message();
+  ASSERT_TRUE(s.needsRender());
+  // the frames a window draws then (a new box takes ImGui a frame to size)
+  const image::Image after = frames(s, 3);
+  EXPECT_GT(differingPixels(before, after), 2000);
+
+  // the message wrapped at the Playback panel's width (as one line it is wider) in a box of
+  // its own inside the image, the export row still inside the panel
+  const std::array<float, 4> image{0, 0, float(after.width), float(after.height)};
+  const auto panel = s.widget("window.playback"), box = s.widget("window.problems");
+  const auto error = s.widget("reload.error"), stem = s.widget("export.stem"), mp4 = s.widget("export.mp4");
+  ASSERT_TRUE(panel && box && error && stem && mp4);
+  EXPECT_GT(7.0f * s.reloadError().size(), (*panel)[2]) << s.reloadError();
+  EXPECT_GE((*error)[3], 2 * (*stem)[3] - 8) << "one line: not wrapped";
+  EXPECT_TRUE(inside(*error, *box));
+  EXPECT_TRUE(inside(*box, image));
+  EXPECT_TRUE(inside(*stem, *panel));
+  EXPECT_TRUE(inside(*mp4, *panel));
+  EXPECT_TRUE(inside(*panel, image));
 }
 
 }  // namespace
