@@ -83,7 +83,7 @@ std::string serverUrl(const Access& access, int port) {
 }
 
 int runServer(const ServerOptions& o) {
-  scene::loadScene(o.session.scene, o.session.sets);  // a bad scene fails before listening
+  scene::loadScene(o.session.scene, o.session.sets, scene::SpecUse::Frames);  // a bad scene fails before listening
   SharedState state;
   // the hub outlives the io_context: the handlers still queued when it goes hold sessions and
   // clients, whose destructors tell the hub they are gone

@@ -28,6 +28,8 @@ ambient_cli(misleading_messages misleading_messages.sh)
 ambient_cli(ignored_options ignored_options.sh)
 ambient_cli(colour_names colour_names.sh)
 ambient_cli(limits limits.sh)
+# long runs: simulate and sweep them, render and view refuse their frames
+ambient_cli(long_runs long_runs.sh)
 ambient_cli(faults faults.sh)
 # vector figures: SCENE, the lowest PSNR (dB) of the pdftoppm raster against the PNG, labels
 ambient_cli(vector_fig3_5 vector_figure.sh fig3_5_frequency_response 28
@@ -48,6 +50,9 @@ ambient_cli(sigint_twice_png_sequence interrupt.sh INT 2 png)
 # the interactive window under Xvfb (skipped without xvfb-run, xdotool or ImageMagick)
 ambient_cli(view_window view_window.sh)
 set_tests_properties(cli_view_window PROPERTIES LABELS "cli;viewer")
+# the window stops on the first SIGINT / SIGTERM, playing or paused
+ambient_cli(view_signals view_signals.sh)
+set_tests_properties(cli_view_signals PROPERTIES LABELS "cli;viewer")
 # a signal in every other long phase: SIGNAL, phase (stop.sh)
 foreach(phase simulate sweep figure still sweep-video)
   ambient_cli(sigint_${phase} stop.sh INT ${phase})
