@@ -6,23 +6,10 @@
 #include <cstdio>
 
 #include "font/embedded_font.h"
+#include "image/base64.h"
 
 namespace ambient::vector {
 namespace {
-
-std::string base64(const unsigned char* data, size_t n) {
-  static const char kDigits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  out.reserve((n + 2) / 3 * 4);
-  for (size_t i = 0; i < n; i += 3) {
-    const unsigned v = data[i] << 16 | (i + 1 < n ? data[i + 1] << 8 : 0) | (i + 2 < n ? data[i + 2] : 0);
-    out += kDigits[v >> 18 & 63];
-    out += kDigits[v >> 12 & 63];
-    out += i + 1 < n ? kDigits[v >> 6 & 63] : '=';
-    out += i + 2 < n ? kDigits[v & 63] : '=';
-  }
-  return out;
-}
 
 // a number with at most 3 decimals, no trailing zeros
 std::string num(double v) {
@@ -75,7 +62,7 @@ std::string xmlEscape(const std::string& text) {
 std::string svgTextBlock(const std::vector<TextPlacement>& texts, double scale) {
   // the font once; kerning off and spaces kept, as the PNG lays text out
   std::string out = "<style>@font-face{font-family:\"DejaVu Sans\";src:url(data:font/ttf;base64,";
-  out += base64(font::embeddedFontData(), static_cast<size_t>(font::embeddedFontSize()));
+  out += image::base64(font::embeddedFontData(), static_cast<size_t>(font::embeddedFontSize()));
   out += ") format(\"truetype\");}</style>\n";
   char factor[32];
   std::snprintf(factor, sizeof factor, "%.9g", scale);
