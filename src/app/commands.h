@@ -75,6 +75,19 @@ struct CompareArgs {
 };
 int runCompare(const CompareArgs& args);
 
+// `snapshot check|update MANIFEST` (snapshot_manifest.h): goldens of a manifest's cases
+struct SnapshotArgs {
+  bool update = false;              // true: write the goldens; false: check against them
+  std::string manifest;             // the .toml manifest
+  std::vector<std::string> only;    // these cases only (default: all)
+  std::string report;               // check: directory of index.html
+  std::string junit;                // check: JUnit XML file
+  std::string out;                  // check: actual and diff images of failures (default: the
+                                    // report directory, else snapshot-out)
+  int jobs = 0;                     // worker processes, 0 = one per core
+};
+int runSnapshot(const SnapshotArgs& args);
+
 enum class BenchWhat { All, Render, Still, Sweep, Vortex, View, Soak, Serve };  // View, Soak, Serve: not part of All
 struct BenchArgs : bench::BenchOptions {
   BenchWhat what = BenchWhat::All;  // scene: empty = the default scene

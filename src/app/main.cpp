@@ -155,6 +155,38 @@ CLI::App* addBench(CLI::App& app, BenchArgs& a) {
   return c;
 }
 
+// `snapshot check` and `snapshot update`, sharing one SnapshotArgs
+CLI::App* addSnapshot(CLI::App& app, SnapshotArgs& a) {
+  auto* c = app.add_subcommand("snapshot", "Golden-image tests of your own scenes: check every case of a manifest, or update its goldens");
+  c->require_subcommand(1);
+  auto* check = c->add_subcommand("check", "Render every case and compare it with its golden; exit 0 if all pass, 1 if any fails, 2 for a bad manifest");
+  auto* update = c->add_subcommand("update", "Render the cases and write their goldens; prints which are new, changed or unchanged");
+  for (CLI::App* s : {check, update}) {
+    s->add_option("manifest", a.manifest, "Manifest (.toml): [snapshot] dir, max_abs, max_fraction; [[case]] name, scene, at, width, height, set")
+        ->required();
+    s->add_option("--only", a.only, "These cases only (names; repeatable)")->take_all();
+    s->add_option("-j,--jobs", a.jobs, "Worker processes (default: one per core)")->check(CLI::NonNegativeNumber);
+  }
+  check->add_option("--report", a.report, "Write an HTML report, DIR/index.html (self-contained), with the failures' images beside it");
+  check->add_option("--junit", a.junit, "Write JUnit XML here (one testcase per case)");
+  check->add_option("--out", a.out, "Directory of the failures' actual and diff images (default: the --report directory, else snapshot-out)");
+  update->callback([&a] { a.update = true; });
+  c->footer("A manifest:\n"
+            "  [snapshot]\n"
+            "  dir = \"snapshots\"        # goldens, relative to the manifest\n"
+            "  max_abs = 2               # channel difference a pixel may have\n"
+            "  max_fraction = 0.0005     # fraction of pixels allowed past it\n"
+            "  [[case]]\n"
+            "  name = \"passive_t12\"\n"
+            "  scene = \"../scenes/beanie_passive.toml\"\n"
+            "  at = 12.5\n"
+            "  width = 640\n"
+            "  height = 360\n"
+            "  set = [\"platform.M=2\"]\n"
+            "A case may loosen max_abs/max_fraction with a reason = \"...\".");
+  return c;
+}
+
 // "did you mean" for a mistyped subcommand ("rendr") or option ("--widht") of the command line
 // that CLI11 refused; empty when nothing is near enough
 std::string suggestion(const CLI::App& app, int argc, char** argv) {
@@ -206,6 +238,7 @@ int main(int argc, char** argv) {
   ServeArgs serve;
   BenchArgs bench;
   SceneKeysArgs scene_keys;
+  SnapshotArgs snapshot;
   auto* c_render = addRender(app, render);
   auto* c_simulate = addSimulate(app, simulate);
   auto* c_sweep = addSweep(app, sweep);
@@ -214,6 +247,7 @@ int main(int argc, char** argv) {
   auto* c_compare = addCompare(app, compare);
   auto* c_bench = addBench(app, bench);
   auto* c_scene_keys = addSceneKeys(app, scene_keys);
+  auto* c_snapshot = addSnapshot(app, snapshot);
 
   try {
     app.parse(argc, argv);
@@ -236,6 +270,7 @@ int main(int argc, char** argv) {
     if (c_compare->parsed()) return runCompare(compare);
     if (c_bench->parsed()) return runBench(bench);
     if (c_scene_keys->parsed()) return runSceneKeys(scene_keys);
+    if (c_snapshot->parsed()) return runSnapshot(snapshot);
   } catch (const sim::Stopped& e) {
     const char* name = e.signal() == SIGINT ? "SIGINT" : e.signal() == SIGTERM ? "SIGTERM" : "a signal";
     return fail(128 + e.signal(), std::string("stopped by ") + name + " before the output was complete; nothing written");
