@@ -23,7 +23,7 @@ dl{display:grid;grid-template-columns:max-content auto;gap:.1em 1em;margin:.5em 
 figure{margin:0}figcaption{color:#666;font-size:.9em}
 img{max-width:100%;image-rendering:pixelated;border:1px solid #ccc;display:block}
 .images figure{flex:1 1 0;min-width:120px;max-width:33%}
-.flip{margin-top:1em}.stack{position:relative;display:inline-block;max-width:100%}
+.flip{margin-top:1em}.stack{position:relative;display:block;width:fit-content;max-width:100%;margin-top:.5em;line-height:0}
 .stack img{border:0}.stack img.over{position:absolute;left:0;top:0;width:100%;height:100%}
 .flip label{margin-left:1em}
 nav a{margin-right:1em}
