@@ -42,6 +42,11 @@ add_subdirectory(src/window)
 add_subdirectory(src/web)
 add_subdirectory(src/app)
 
+# the Debian 12 packages of the libraries `readelf -d build/ambient` needs (NEEDED, found with ldd and dpkg -S), for the .deb
+set(AMBIENT_DEB_DEPENDS
+    "libc6 (>= 2.36), libstdc++6 (>= 12), libgcc-s1, libosmesa6, libavcodec59, libavformat59, libavutil57, libpng16-16, libcairo2, libfreetype6, libglfw3, libturbojpeg0, libstb0, libtomlplusplus3")
+include(cmake/install.cmake)
+
 option(AMBIENT_BUILD_TESTS "Build the tests" ON)
 if(AMBIENT_BUILD_TESTS)
   enable_testing()
