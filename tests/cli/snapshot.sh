@@ -148,4 +148,24 @@ run no-manifest 2 "$AMBIENT" snapshot check nowhere.toml
 contains no-manifest no-manifest.err "nowhere.toml: manifest not found"
 run no-subcommand 2 "$AMBIENT" snapshot suite/snapshots.toml
 
+# SIGTERM during a check: the workers are stopped, exit 143 within seconds, no temporary file
+# left (renders go to $TMPDIR, images of failures to --out)
+mkdir -p slow/tmp
+for i in 1 2 3 4 5 6; do
+  printf '[[case]]\nname = "sweep%d"\nscene = "%s"\n' "$i" "$SRC/scenes/fig3_5_frequency_response.toml"
+done > slow/slow.toml
+TMPDIR=$PWD/slow/tmp "$AMBIENT" snapshot check slow/slow.toml --out slow/out --report slow/report >slow/check.out 2>slow/check.err &
+pid=$!
+sleep 1
+t0=$(date +%s%N)
+kill -TERM "$pid"
+wait "$pid"
+rc=$?
+ms=$((($(date +%s%N) - t0) / 1000000))
+[ "$rc" = 143 ] && pass "sigterm: exit 143" || fail "sigterm: exit $rc: $(cat slow/check.err)"
+[ "$ms" -lt 5000 ] && pass "sigterm: stopped in $ms ms" || fail "sigterm: took $ms ms"
+left=$(find slow/tmp slow/out slow/report -type f 2>/dev/null)
+[ -z "$left" ] && pass "sigterm: nothing left behind" || fail "sigterm: left $left"
+pgrep -f "slow/tmp/.ambient-snapshot" >/dev/null && fail "sigterm: workers still running" || pass "sigterm: no worker left"
+
 finish
