@@ -1,4 +1,5 @@
 // [platform] and [[beanie]]: the beanie-on-a-platform system (thesis Ch. 3, 4).
+#include "scene/limits.h"
 #include "scene/sections.h"
 
 namespace ambient::scene {
@@ -14,20 +15,20 @@ sim::PlatformDrive driveFrom(const std::string& name) {
 
 void readBeanie(Section& s, sim::BeanieParams& p, sim::BeanieStart& q) {
   // masses and inertias must be positive, the spring non-negative
-  p.m = s.number("m", p.m, Range::Positive);
-  p.B = s.number("B", p.B, Range::Positive);
-  p.C = s.number("C", p.C, Range::Positive);
-  p.a = s.number("a", p.a, Range::NonNegative);
-  p.k = s.number("k", p.k, Range::NonNegative);
+  p.m = s.number("m", p.m, Range::Positive, kMaxMagnitude);
+  p.B = s.number("B", p.B, Range::Positive, kMaxMagnitude);
+  p.C = s.number("C", p.C, Range::Positive, kMaxMagnitude);
+  p.a = s.number("a", p.a, Range::NonNegative, kMaxMagnitude);
+  p.k = s.number("k", p.k, Range::NonNegative, kMaxMagnitude);
   // initial state relative to the platform
-  q.x = s.number("x", q.x);
-  q.y = s.number("y", q.y);
-  q.theta = s.number("theta", q.theta);
-  q.phi = s.number("phi", q.phi);
-  q.xd = s.number("xd", q.xd);
-  q.yd = s.number("yd", q.yd);
-  q.thetad = s.number("thetad", q.thetad);
-  q.phid = s.number("phid", q.phid);
+  q.x = s.number("x", q.x, Range::Any, kMaxMagnitude);
+  q.y = s.number("y", q.y, Range::Any, kMaxMagnitude);
+  q.theta = s.number("theta", q.theta, Range::Any, kMaxMagnitude);
+  q.phi = s.number("phi", q.phi, Range::Any, kMaxMagnitude);
+  q.xd = s.number("xd", q.xd, Range::Any, kMaxMagnitude);
+  q.yd = s.number("yd", q.yd, Range::Any, kMaxMagnitude);
+  q.thetad = s.number("thetad", q.thetad, Range::Any, kMaxMagnitude);
+  q.phid = s.number("phid", q.phid, Range::Any, kMaxMagnitude);
 }
 
 }  // namespace
@@ -53,24 +54,22 @@ void readBeanieSystem(Section& top, SceneSpec& spec) {
   // [platform]
   Section s = top.table("platform");
   sim::PlatformParams& p = bs.platform;
-  p.M = s.number("M", p.M, Range::Positive);
+  p.M = s.number("M", p.M, Range::Positive, kMaxMagnitude);
   p.drive = driveFrom(
       s.choice("drive", "free", {"free", "servo", "holonomic", "accel", "tethered"}));
-  p.amplitude = s.number("amplitude", p.amplitude, Range::NonNegative);
-  p.omega = s.number("omega", p.omega, Range::Positive);
+  p.amplitude = s.number("amplitude", p.amplitude, Range::NonNegative, kMaxMagnitude);
+  p.omega = s.number("omega", p.omega, Range::Positive, kMaxMagnitude);
   const int n = static_cast<int>(bs.beanies.size());
   p.target = s.integer("target", 1, 1, n) - 1;
-  p.K = s.number("K", p.K, Range::NonNegative);
-  p.c = s.number("c", p.c, Range::NonNegative);
-  p.x = s.number("x", p.x);
-  p.y = s.number("y", p.y);
-  p.xd = s.number("xd", p.xd);
-  p.yd = s.number("yd", p.yd);
+  p.K = s.number("K", p.K, Range::NonNegative, kMaxMagnitude);
+  p.c = s.number("c", p.c, Range::NonNegative, kMaxMagnitude);
+  p.x = s.number("x", p.x, Range::Any, kMaxMagnitude);
+  p.y = s.number("y", p.y, Range::Any, kMaxMagnitude);
+  p.xd = s.number("xd", p.xd, Range::Any, kMaxMagnitude);
+  p.yd = s.number("yd", p.yd, Range::Any, kMaxMagnitude);
   // the drawn plate (the dynamics treat the platform as a rigid body of mass M, of any shape)
   if (s.has("size")) {
-    const std::vector<double> size = s.numbers("size", 2, 2);
-    if (!(size[0] > 0 && size[1] > 0))
-      s.fail("size", "size in [platform] must be two lengths > 0 (width, height in m)");
+    const std::vector<double> size = s.numbers("size", 2, 2, Range::Positive, kMaxMagnitude);
     spec.view.plate_w = size[0];
     spec.view.plate_h = size[1];
   }

@@ -46,9 +46,9 @@ void readScene(Section& top, SceneSpec& spec) {
 void readSimulate(Section& top, SceneSpec& spec) {
   Section s = top.table("simulate");
   SimulateSpec& sim = spec.simulate;
-  sim.t_end = s.number("t_end", sim.t_end, Range::Positive);
+  sim.t_end = s.number("t_end", sim.t_end, Range::Positive, kMaxSeconds);
   sim.rtol = s.number("rtol", sim.rtol, Range::Positive);
-  sim.atol = s.number("atol", sim.atol, Range::Positive);
+  sim.atol = s.number("atol", sim.atol, Range::Positive, kMaxAbsoluteTolerance);
   sim.max_steps = s.integer("max_steps", 5'000'000, 100, 2'000'000'000);
   if (sim.rtol >= 1) s.fail("rtol", "'rtol' in [simulate] must be < 1 (got " + std::to_string(sim.rtol) + ")");
   s.finish();
@@ -91,18 +91,17 @@ void readRender(Section& top, SceneSpec& spec) {
   RenderSpec& r = spec.render;
   r.width = s.integer("width", r.width, 16, 8192);
   r.height = s.integer("height", r.height, 16, 8192);
-  r.fps = s.number("fps", r.fps, Range::Positive);
-  if (r.fps > 240) s.fail("fps", "'fps' in [render] must be at most 240");
-  r.duration = s.number("duration", r.duration, Range::NonNegative);
-  r.at = s.optionalNumber("at", Range::NonNegative);
+  r.fps = s.number("fps", r.fps, Range::Positive, 240);
+  r.duration = s.number("duration", r.duration, Range::NonNegative, kMaxSeconds);
+  r.at = s.optionalNumber("at", Range::NonNegative, kMaxSeconds);
   r.crf = s.integer("crf", r.crf, 0, 51);
   r.preset = s.choice("preset", r.preset,
                       {"ultrafast", "superfast", "veryfast", "faster", "fast", "medium", "slow",
                        "slower", "veryslow"});
   r.msaa = s.integer("msaa", r.msaa, 0, 16);
   r.png = s.choice("png", "fast", {"fast", "small"}) == "small" ? PngLevel::Small : PngLevel::Fast;
-  r.scale = s.number("scale", r.scale, Range::Positive);
-  r.sweep_seconds = s.number("sweep_seconds", r.sweep_seconds, Range::Positive);
+  r.scale = s.number("scale", r.scale, Range::Positive, kMaxRenderScale);
+  r.sweep_seconds = s.number("sweep_seconds", r.sweep_seconds, Range::Positive, kMaxSeconds);
   checkFrameCount(s, spec);
   s.finish();
 }
@@ -159,16 +158,16 @@ void readView(Section& top, SceneSpec& spec) {
                   : camera == "fit"   ? CameraMode::Fit
                                       : CameraMode::Group;
   v.camera.follow = readFollow(s, spec);
-  v.camera.smoothing = s.number("smoothing", v.camera.smoothing, Range::NonNegative);
+  v.camera.smoothing = s.number("smoothing", v.camera.smoothing, Range::NonNegative, kMaxSeconds);
   // the smoothing in simulated seconds: [0, t_end] plays in `duration` seconds of video
   const double video_s = spec.render.duration > 0 ? spec.render.duration : spec.simulate.t_end;
   v.camera.smoothing_sim = v.camera.smoothing * spec.simulate.t_end / video_s;
   if (s.has("center")) {
-    const std::vector<double> c = s.numbers("center", 2, 2);
+    const std::vector<double> c = s.numbers("center", 2, 2, Range::Any, kMaxMagnitude);
     v.camera.center_x = c[0];
     v.camera.center_y = c[1];
   }
-  v.camera.span = s.number("span", v.camera.span, Range::NonNegative);
+  v.camera.span = s.number("span", v.camera.span, Range::NonNegative, kMaxMagnitude);
   const std::vector<std::string> layers = s.texts("layers");
   const std::vector<std::string>& allowed = system(spec).layers;
   v.layers.listed = !layers.empty();
@@ -184,9 +183,9 @@ void readView(Section& top, SceneSpec& spec) {
                          (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
                          "; layers of this system:" + list);
   }
-  v.trail = s.number("trail", v.trail, Range::NonNegative);
+  v.trail = s.number("trail", v.trail, Range::NonNegative, kMaxSeconds);
   v.ghosts = s.integer("ghosts", v.ghosts, 0, 1000);
-  v.ghost_interval = s.number("ghost_interval", v.ghost_interval, Range::Positive);
+  v.ghost_interval = s.number("ghost_interval", v.ghost_interval, Range::Positive, kMaxSeconds);
   v.overlay = s.boolean("overlay", v.overlay);
   v.background = s.color("background", v.background);
   v.platform = s.color("platform", v.platform);

@@ -74,24 +74,25 @@ void readForce(Section& e, double t, SceneSpec& spec) {
       e.fail("target", e.label() + ": a force on the platform needs [platform] drive = \"free\" or \"tethered\" "
                                    "(a driven platform's motion is prescribed)");
   }
-  f.fx = e.number("fx", 0);
-  f.fy = e.number("fy", 0);
+  f.fx = e.number("fx", 0, Range::Any, kMaxMagnitude);
+  f.fy = e.number("fy", 0, Range::Any, kMaxMagnitude);
   bs.forces.push_back(f);
 }
 
 void readVortexDrop(Section& e, double t, SceneSpec& spec) {
   sim::VortexDrop d;
   d.t = t;
-  d.x = e.number("x", 0);
-  d.y = e.number("y", 0);
-  d.gamma = e.number("gamma", 1);
+  d.x = e.number("x", 0, Range::Any, kMaxMagnitude);
+  d.y = e.number("y", 0, Range::Any, kMaxMagnitude);
+  d.gamma = e.number("gamma", 1, Range::Any, kMaxMagnitude);
   spec.vortex().drops.push_back(d);
 }
 
 void readManualEjection(Section& e, double t, SceneSpec& spec) {
   // Γ and α default to the scene's [ejection] values
   sim::VortexSystemSpec& vs = spec.vortex();
-  vs.manual_ejections.push_back({t, e.number("gamma", vs.ejection.gamma), e.number("alpha", vs.ejection.alpha)});
+  vs.manual_ejections.push_back({t, e.number("gamma", vs.ejection.gamma, Range::Any, kMaxMagnitude),
+                                 e.number("alpha", vs.ejection.alpha, Range::Any, kMaxMagnitude)});
 }
 
 }  // namespace

@@ -19,8 +19,8 @@ void readPanel(Section& s, const SceneSpec& spec, PanelSpec& p) {
   p.ylabel = s.text("ylabel", "");
   p.xlog = s.boolean("xlog", false);
   p.ylog = s.boolean("ylog", false);
-  p.xlim = s.numbers("xlim", 2, 2);
-  p.ylim = s.numbers("ylim", 2, 2);
+  p.xlim = s.numbers("xlim", 2, 2, Range::Any, kMaxPlotValue);
+  p.ylim = s.numbers("ylim", 2, 2, Range::Any, kMaxPlotValue);
   p.series = s.texts("series");
   if (p.kind == PanelKind::Timeseries && p.series.empty())
     s.fail("series", "a timeseries panel needs series = [\"...\"] (columns of ambient simulate --csv)");
@@ -38,9 +38,9 @@ void readPanel(Section& s, const SceneSpec& spec, PanelSpec& p) {
       s.fail("marks", "unknown mark '" + m + "' (known: omega_nat, omega_mod)");
     p.marks.push_back(m == "omega_nat" ? SweepMark::OmegaNat : SweepMark::OmegaMod);
   }
-  p.t = s.numbers("t", 2, 2);
+  p.t = s.numbers("t", 2, 2, Range::NonNegative, kMaxSeconds);
   if (!p.t.empty() && !(p.t[0] < p.t[1])) s.fail("t", "'t' must be [t0, t1] with t0 < t1");
-  p.at = s.number("at", -1);
+  p.at = s.number("at", -1, Range::Any, kMaxSeconds);
   const std::string y = s.choice("y", "", {"", "xi_mean", "theta_inf", "dtheta"});
   if (y.empty()) p.y = spec.sweep.metric == SweepMetric::AsymptoticHeadings ? SweepY::ThetaInf : SweepY::XiMean;
   else p.y = y == "theta_inf" ? SweepY::ThetaInf : y == "dtheta" ? SweepY::DTheta : SweepY::XiMean;
@@ -55,9 +55,9 @@ void readFigure(Section& top, SceneSpec& spec) {
   FigureSpec& f = spec.figure;
   f.present = s.present();
   if (!f.present) return;
-  f.width_in = s.number("width_in", f.width_in, Range::Positive);
-  f.height_in = s.number("height_in", f.height_in, Range::Positive);
-  f.dpi = s.number("dpi", f.dpi, Range::Positive);
+  f.width_in = s.number("width_in", f.width_in, Range::Positive, kMaxFigureInches);
+  f.height_in = s.number("height_in", f.height_in, Range::Positive, kMaxFigureInches);
+  f.dpi = s.number("dpi", f.dpi, Range::Positive, 8192);
   if (f.width_in * f.dpi > 8192 || f.height_in * f.dpi > 8192)
     s.fail("dpi", "the figure would be larger than 8192 px: lower dpi or the size");
   f.title = s.text("title", "");

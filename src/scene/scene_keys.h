@@ -46,7 +46,8 @@ struct KeyUse {
   KeyType type;
   std::optional<double> number = {};  // Number / Integer fallback (none: optional number)
   std::string text = {};          // Text / Choice fallback, Boolean "true" / "false"
-  Range range = Range::Any;       // Number
+  Range range = Range::Any;       // Number, Numbers
+  double max = kNoMax;            // Number, Numbers: the upper bound (Range::Any: ±max)
   int lo = 0, hi = 0;             // Integer
   const std::vector<std::string>* choices = nullptr;  // Choice
   int count = -1;                 // Numbers of a fixed size
@@ -57,6 +58,11 @@ struct KeyUse {
 void checkKeyUse(const std::string& section, const std::string& key, const KeyUse& use);
 // Every key of the section asked for, and nothing else (called by Section::finish()).
 void checkSectionKeys(const std::string& section, const std::vector<std::string>& asked);
+
+// A number's limits as the table writes them: "> 0", "≥ 0", "0 … 1", "> 0, ≤ 20", "0 … 1e6",
+// "-1e6 … 1e6" ("" for any finite number); a bound as it is written there ("20", "1e6").
+std::string limitsText(Range range, double max = kNoMax);
+std::string boundText(double v);
 
 // docs/scenes.md, and a plain listing (one key a line)
 std::string sceneKeysMarkdown();

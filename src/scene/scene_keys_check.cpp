@@ -43,16 +43,6 @@ bool tableHasSection(const std::string& section) {
                          section + "." + key + "' disagree: " + what);
 }
 
-std::string rangeText(Range r) {
-  switch (r) {
-    case Range::Positive: return "> 0";
-    case Range::NonNegative: return "≥ 0";
-    case Range::Unit: return "0 … 1";
-    case Range::Any: break;
-  }
-  return "";
-}
-
 // the table's limits are `want`, or `want` followed by ", further conditions"
 bool limitsStartWith(std::string_view limits, const std::string& want) {
   if (want.empty()) return limits.empty();
@@ -93,15 +83,19 @@ void checkLimits(const KeyInfo& k, const std::string& section, const KeyUse& use
   std::string want;
   bool exact = false;
   if (use.type == KeyType::Number) {
-    want = rangeText(use.range);
+    want = limitsText(use.range, use.max);
   } else if (use.type == KeyType::Integer) {
     want = std::to_string(use.lo) + " … " + std::to_string(use.hi);
   } else if (use.type == KeyType::Choice && use.choices) {
     for (const std::string& c : *use.choices)
       if (!c.empty()) want += (want.empty() ? "" : ", ") + c;
     exact = true;
-  } else if (use.type == KeyType::Numbers && use.count > 0 && k.type == KeyType::Numbers) {
-    want = std::to_string(use.count) + " numbers";
+  } else if (use.type == KeyType::Numbers && k.type == KeyType::Numbers) {
+    // "2 numbers", "2 numbers, -1e6 … 1e6", or the bounds alone for a list of any length
+    const std::string count = use.count > 0 ? std::to_string(use.count) + " numbers" : "";
+    const std::string bounds = limitsText(use.range, use.max);
+    want = count + (count.empty() || bounds.empty() ? "" : ", ") + bounds;
+    if (want.empty()) return;
   } else {
     return;
   }
@@ -111,6 +105,27 @@ void checkLimits(const KeyInfo& k, const std::string& section, const KeyUse& use
 }
 
 }  // namespace
+
+std::string boundText(double v) {
+  // powers of ten from 1e4 as "1e6"; anything else as printf's %g
+  const double e = std::round(std::log10(v));
+  if (e >= 4 && v == std::pow(10.0, e)) return "1e" + std::to_string(static_cast<int>(e));
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+std::string limitsText(Range range, double max) {
+  const bool bounded = std::isfinite(max);
+  const std::string m = bounded ? boundText(max) : "";
+  switch (range) {
+    case Range::Positive: return bounded ? "> 0, ≤ " + m : "> 0";
+    case Range::NonNegative: return bounded ? "0 … " + m : "≥ 0";
+    case Range::Unit: return "0 … 1";
+    case Range::Any: break;
+  }
+  return bounded ? "-" + m + " … " + m : "";
+}
 
 void checkKeyUse(const std::string& section, const std::string& key, const KeyUse& use) {
   if (section.empty()) return;  // the top level holds sections

@@ -58,15 +58,15 @@ void readSweep(Section& top, SceneSpec& spec) {
                      "asymptotic_headings"
                  ? SweepMetric::AsymptoticHeadings
                  : SweepMetric::MeanForwardSpeed;
-  w.T = s.number("T", w.T, Range::Positive);
+  w.T = s.number("T", w.T, Range::Positive, kMaxSeconds);
   w.periods = s.integer("periods", w.periods, 1, 100000);
   w.frame = s.choice("frame", "platform", {"platform", "world"}) == "world" ? sim::SpeedFrame::World
                                                                              : sim::SpeedFrame::Platform;
   const bool metrics = system(spec).sweep_metrics;
   const int n = metrics ? static_cast<int>(spec.beanie().beanies.size()) : 1;
   w.beanie = s.integer("beanie", w.beanie, 1, std::max(1, n));
-  w.tol = s.number("tol", w.tol, Range::Positive);
-  w.t_max = s.number("t_max", w.t_max, Range::Positive);
+  w.tol = s.number("tol", w.tol, Range::Positive, kMaxMagnitude);
+  w.t_max = s.number("t_max", w.t_max, Range::Positive, kMaxSeconds);
   if (!metrics)
     s.fail("metric", "[sweep] metrics are defined for beanie scenes only");
   s.finish();

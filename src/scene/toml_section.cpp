@@ -91,7 +91,7 @@ void Section::known(std::initializer_list<const char*> keys) {
   for (const char* k : keys) lookup(k);
 }
 
-double Section::toNumber(const std::string& key, const toml::node& node, Range range) const {
+double Section::toNumber(const std::string& key, const toml::node& node, Range range, double max) const {
   // integers are numbers too; nan and inf are never valid parameters
   double x;
   if (auto f = node.as_floating_point()) x = f->get();
@@ -100,26 +100,28 @@ double Section::toNumber(const std::string& key, const toml::node& node, Range r
   if (!std::isfinite(x)) fail(key, "'" + key + "' in " + label_ + " must be finite");
   std::ostringstream v;
   v << x;
-  if (range == Range::Positive && !(x > 0))
-    fail(key, "'" + key + "' in " + label_ + " must be > 0 (got " + v.str() + ")");
-  if (range == Range::NonNegative && !(x >= 0))
-    fail(key, "'" + key + "' in " + label_ + " must be >= 0 (got " + v.str() + ")");
-  if (range == Range::Unit && !(x >= 0 && x <= 1))
-    fail(key, "'" + key + "' in " + label_ + " must be in [0, 1] (got " + v.str() + ")");
+  const std::string what = "'" + key + "' in " + label_ + " must be ";
+  if (range == Range::Positive && !(x > 0)) fail(key, what + "> 0 (got " + v.str() + ")");
+  if (range == Range::NonNegative && !(x >= 0)) fail(key, what + ">= 0 (got " + v.str() + ")");
+  if (range == Range::Unit && !(x >= 0 && x <= 1)) fail(key, what + "in [0, 1] (got " + v.str() + ")");
+  // the upper bound; without a lower one, the same bound below zero
+  if (range == Range::Any && !(std::abs(x) <= max))
+    fail(key, what + "between -" + boundText(max) + " and " + boundText(max) + " (got " + v.str() + ")");
+  if (!(x <= max)) fail(key, what + "at most " + boundText(max) + " (got " + v.str() + ")");
   return x;
 }
 
-double Section::number(const std::string& key, double fallback, Range range) {
-  checkKeyUse(dotted_, key, {.type = KeyType::Number, .number = fallback, .range = range});
+double Section::number(const std::string& key, double fallback, Range range, double max) {
+  checkKeyUse(dotted_, key, {.type = KeyType::Number, .number = fallback, .range = range, .max = max});
   const toml::node* n = lookup(key);
-  return n ? toNumber(key, *n, range) : fallback;
+  return n ? toNumber(key, *n, range, max) : fallback;
 }
 
-std::optional<double> Section::optionalNumber(const std::string& key, Range range) {
-  checkKeyUse(dotted_, key, {.type = KeyType::Number, .range = range});
+std::optional<double> Section::optionalNumber(const std::string& key, Range range, double max) {
+  checkKeyUse(dotted_, key, {.type = KeyType::Number, .range = range, .max = max});
   const toml::node* n = lookup(key);
   if (!n) return std::nullopt;
-  return toNumber(key, *n, range);
+  return toNumber(key, *n, range, max);
 }
 
 int Section::integer(const std::string& key, int fallback, int lo, int hi) {
@@ -164,15 +166,17 @@ std::string Section::choice(const std::string& key, const std::string& fallback,
                 (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
 }
 
-std::vector<double> Section::numbers(const std::string& key, size_t min_size, size_t max_size) {
+std::vector<double> Section::numbers(const std::string& key, size_t min_size, size_t max_size, Range range,
+                                     double max) {
   checkKeyUse(dotted_, key,
-              {.type = KeyType::Numbers, .count = min_size == max_size ? int(min_size) : -1});
+              {.type = KeyType::Numbers, .range = range, .max = max,
+               .count = min_size == max_size ? int(min_size) : -1});
   const toml::node* n = lookup(key);
   if (!n) return {};
   auto a = n->as_array();
   if (!a) fail(key, "'" + key + "' in " + label_ + " must be an array of numbers");
   std::vector<double> out;
-  for (const toml::node& e : *a) out.push_back(toNumber(key, e, Range::Any));
+  for (const toml::node& e : *a) out.push_back(toNumber(key, e, range, max));
   if (out.size() < min_size || out.size() > max_size) {
     const std::string want = min_size == max_size ? std::to_string(min_size)
                                                   : std::to_string(min_size) + ".." +

@@ -8,6 +8,7 @@
 #include <toml++/toml.h>
 
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -27,6 +28,8 @@ struct SourceInfo {
 
 // the constraint a number must satisfy besides being finite
 enum class Range { Any, Positive, NonNegative, Unit /* [0,1] */ };
+// a number's upper bound when it has none; with one (`max`), Range::Any means -max … max
+inline constexpr double kNoMax = std::numeric_limits<double>::infinity();
 
 class Section {
  public:
@@ -38,15 +41,18 @@ class Section {
   bool present() const { return table_ != nullptr; }
   bool has(const std::string& key);
 
-  double number(const std::string& key, double fallback, Range range = Range::Any);
-  std::optional<double> optionalNumber(const std::string& key, Range range = Range::Any);
+  // a finite number in `range`, and at most `max` (Range::Any: within ±max)
+  double number(const std::string& key, double fallback, Range range = Range::Any, double max = kNoMax);
+  std::optional<double> optionalNumber(const std::string& key, Range range = Range::Any, double max = kNoMax);
   int integer(const std::string& key, int fallback, int lo, int hi);
   bool boolean(const std::string& key, bool fallback);
   std::string text(const std::string& key, const std::string& fallback);
   // one of `choices`; the error lists them
   std::string choice(const std::string& key, const std::string& fallback,
                      const std::vector<std::string>& choices);
-  std::vector<double> numbers(const std::string& key, size_t min_size = 0, size_t max_size = 1 << 30);
+  // each entry a number as number() takes it
+  std::vector<double> numbers(const std::string& key, size_t min_size = 0, size_t max_size = 1 << 30,
+                              Range range = Range::Any, double max = kNoMax);
   std::vector<std::string> texts(const std::string& key);
   Rgba color(const std::string& key, Rgba fallback);
   // a sub-table, or an array of tables ([[beanie]]), numbered from 1 in errors
@@ -65,7 +71,7 @@ class Section {
 
  private:
   const toml::node* lookup(const std::string& key);
-  double toNumber(const std::string& key, const toml::node& node, Range range) const;
+  double toNumber(const std::string& key, const toml::node& node, Range range, double max) const;
 
   std::shared_ptr<const SourceInfo> src_;
   const toml::table* table_;

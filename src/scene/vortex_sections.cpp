@@ -10,15 +10,15 @@ namespace {
 
 void readBody(Section& top, sim::CylinderParams& b) {
   Section s = top.table("body");
-  b.R = s.number("R", b.R, Range::Positive);
+  b.R = s.number("R", b.R, Range::Positive, kMaxBodyRadius);
   // m defaults to the displaced fluid mass π R² (neutrally buoyant, ρ = 1)
-  b.m = s.number("m", M_PI * b.R * b.R, Range::Positive);
-  b.x = s.number("x", b.x);
-  b.y = s.number("y", b.y);
-  b.u = s.number("u", b.u);
-  b.v = s.number("v", b.v);
-  b.theta = s.number("theta", b.theta);
-  b.spin = s.number("spin", b.spin);
+  b.m = s.number("m", M_PI * b.R * b.R, Range::Positive, kMaxBodyMass);
+  b.x = s.number("x", b.x, Range::Any, kMaxMagnitude);
+  b.y = s.number("y", b.y, Range::Any, kMaxMagnitude);
+  b.u = s.number("u", b.u, Range::Any, kMaxMagnitude);
+  b.v = s.number("v", b.v, Range::Any, kMaxMagnitude);
+  b.theta = s.number("theta", b.theta, Range::Any, kMaxMagnitude);
+  b.spin = s.number("spin", b.spin, Range::Any, kMaxMagnitude);
   s.finish();
 }
 
@@ -26,9 +26,9 @@ void readVortices(Section& top, const sim::CylinderParams& b, std::vector<sim::P
   // initial vortices must lie outside the body
   for (Section& s : top.tables("vortex")) {
     sim::PointVortex v;
-    v.x = s.number("x", 0);
-    v.y = s.number("y", 0);
-    v.kappa = s.number("kappa", 1);
+    v.x = s.number("x", 0, Range::Any, kMaxMagnitude);
+    v.y = s.number("y", 0, Range::Any, kMaxMagnitude);
+    v.kappa = s.number("kappa", 1, Range::Any, kMaxMagnitude);
     s.known({"x", "y"});
     if (std::hypot(v.x - b.x, v.y - b.y) <= b.R)
       s.fail("x", s.label() + " at (" + std::to_string(v.x) + ", " + std::to_string(v.y) +
@@ -54,9 +54,9 @@ void readSchedule(Section& s, sim::EjectionSpec& e) {
   // schedule = [{t = 1, gamma = 0.5, alpha = 0}, ...] in increasing t
   for (Section& row : s.tables("schedule")) {
     sim::ScheduledEjection j;
-    j.t = row.number("t", 0, Range::NonNegative);
-    j.gamma = row.number("gamma", 0);
-    j.alpha = row.number("alpha", 0);
+    j.t = row.number("t", 0, Range::NonNegative, kMaxSeconds);
+    j.gamma = row.number("gamma", 0, Range::Any, kMaxMagnitude);
+    j.alpha = row.number("alpha", 0, Range::Any, kMaxMagnitude);
     row.finish();
     if (!e.schedule.empty() && j.t <= e.schedule.back().t)
       row.fail("t", "schedule times in [ejection] must increase");
@@ -72,18 +72,18 @@ void readEjection(Section& top, sim::EjectionSpec& e) {
   Section s = top.table("ejection");
   if (!s.present()) return;
   e.controller = controllerFrom(s.choice("controller", "fixed", {"none", "fixed", "schedule", "pd", "vector_pd"}));
-  e.interval = s.number("interval", e.interval, Range::Positive);
-  e.first = s.number("first", e.interval, Range::NonNegative);
+  e.interval = s.number("interval", e.interval, Range::Positive, kMaxSeconds);
+  e.first = s.number("first", e.interval, Range::NonNegative, kMaxSeconds);
   e.count = s.integer("count", 1, 0, kMaxEjections);
   e.delta_alpha = s.number("delta_alpha", e.delta_alpha, Range::Positive);
   if (e.delta_alpha >= M_PI / 2) s.fail("delta_alpha", "'delta_alpha' in [ejection] must be below pi/2");
-  e.d = s.number("d", e.d, Range::Positive);
-  e.gamma = s.number("gamma", e.gamma);
-  e.alpha = s.number("alpha", e.alpha);
-  e.kp = s.number("kp", e.kp, Range::NonNegative);
-  e.kd = s.number("kd", e.kd, Range::NonNegative);
+  e.d = s.number("d", e.d, Range::Positive, kMaxMagnitude);
+  e.gamma = s.number("gamma", e.gamma, Range::Any, kMaxMagnitude);
+  e.alpha = s.number("alpha", e.alpha, Range::Any, kMaxMagnitude);
+  e.kp = s.number("kp", e.kp, Range::NonNegative, kMaxMagnitude);
+  e.kd = s.number("kd", e.kd, Range::NonNegative, kMaxMagnitude);
   if (s.has("target")) {
-    const std::vector<double> t = s.numbers("target", 2, 2);
+    const std::vector<double> t = s.numbers("target", 2, 2, Range::Any, kMaxMagnitude);
     e.target_x = t[0];
     e.target_y = t[1];
   }
@@ -96,12 +96,12 @@ void readNeighbour(Section& top, const sim::CylinderParams& b, sim::NeighbourSpe
   Section s = top.table("neighbour");
   n.enabled = s.present();
   if (!n.enabled) return;
-  n.x = s.number("x", n.x);
-  n.y = s.number("y", n.y);
-  n.impact_angle = s.number("impact_angle", n.impact_angle);
-  n.kappa = s.number("kappa", n.kappa);
-  n.delta_alpha = s.number("delta_alpha", n.delta_alpha, Range::Positive);
-  n.d = s.number("d", n.d, Range::Positive);
+  n.x = s.number("x", n.x, Range::Any, kMaxMagnitude);
+  n.y = s.number("y", n.y, Range::Any, kMaxMagnitude);
+  n.impact_angle = s.number("impact_angle", n.impact_angle, Range::Any, kMaxMagnitude);
+  n.kappa = s.number("kappa", n.kappa, Range::Any, kMaxMagnitude);
+  n.delta_alpha = s.number("delta_alpha", n.delta_alpha, Range::Positive, kMaxMagnitude);
+  n.d = s.number("d", n.d, Range::Positive, kMaxMagnitude);
   n.start_free_space = s.choice("start", "free_space", {"free_space", "rest"}) == "free_space";
   if (std::hypot(n.x - b.x, n.y - b.y) < 2 * b.R + n.d)
     s.fail("x", "the neighbour at (" + std::to_string(n.x) + ", " + std::to_string(n.y) +

@@ -2,6 +2,7 @@
 #include "study/parameters.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <utility>
 
 #include "scene/scene_keys.h"
@@ -17,6 +18,22 @@ std::pair<std::string, std::string> tableKey(const std::string& key) {
   return {key.substr(0, first), key.substr(last + 1)};
 }
 
+// the widget's range from the table's limits: "lo … hi", "> 0, ≤ hi", "> 0" or "≥ 0" (up to 1e9)
+void widgetRange(Parameter& p) {
+  const std::string& l = p.limit;
+  const std::string dots = " \u2026 ", at_most = "> 0, \u2264 ";
+  if (const size_t d = l.find(dots); d != std::string::npos) {
+    p.min = std::strtod(l.c_str(), nullptr);
+    p.max = std::strtod(l.c_str() + d + dots.size(), nullptr);
+  } else if (l.rfind(at_most, 0) == 0) {
+    p.min = 1e-9, p.max = std::strtod(l.c_str() + at_most.size(), nullptr);
+  } else if (l == "> 0") {
+    p.min = 1e-9, p.max = 1e9;
+  } else if (l.rfind("\u2265 0", 0) == 0) {
+    p.min = 0, p.max = 1e9;
+  }
+}
+
 // appends one number with its unit and limits from the validator's key table (scene_keys.h);
 // the widget's range follows the limit
 void add(std::vector<Parameter>& out, const std::string& group, const std::string& key,
@@ -28,8 +45,7 @@ void add(std::vector<Parameter>& out, const std::string& group, const std::strin
       p.unit = std::string(k.unit);
       p.limit = std::string(k.limits);
     }
-  if (p.limit == "> 0") p.min = 1e-9, p.max = 1e9;
-  if (p.limit.rfind("\u2265 0", 0) == 0 || p.limit.rfind(">= 0", 0) == 0) p.min = 0, p.max = 1e9;
+  widgetRange(p);
   out.push_back(p);
 }
 

@@ -338,9 +338,12 @@ TEST_F(SceneErrorsTest, SetIndexIntoMissingArray) {
 
 // sizes that multiply are refused at their key, naming the limit (scene/limits.h)
 TEST_F(SceneErrorsTest, FrameCountLimit) {
-  std::string e = error(kGood, {"render.duration=99999999999"});
-  EXPECT_EQ(e.rfind("--set render.duration=99999999999: ", 0), 0u) << e;
-  EXPECT_TRUE(has(e, "3e+12 frames at 30 fps, more than the 100000 frames ambient renders"));
+  std::string e = error(kGood, {"render.duration=999999"});
+  EXPECT_EQ(e.rfind("--set render.duration=999999: ", 0), 0u) << e;
+  EXPECT_TRUE(has(e, "29999971 frames at 30 fps, more than the 100000 frames ambient renders")) << e;
+  // beyond any frame rate, the time's own bound
+  e = error(kGood, {"render.duration=99999999999", "render.fps=1e-9"});
+  EXPECT_TRUE(has(e, "'duration' in [render] must be at most 1e6 (got 1e+11)")) << e;
   // the limit itself passes: 3333 s at 30 fps is 99991 frames
   std::ofstream(file("ok.toml")) << kGood;
   EXPECT_NO_THROW(loadScene(file("ok.toml"), {"render.duration=3333"}));

@@ -97,7 +97,11 @@ TEST(SceneKeys, AReaderThatDiffersFromTheTableIsCaught) {
                std::logic_error);
   // [[beanie]] 3 is the table's "beanie"; integer limits and choices are compared too
   EXPECT_NO_THROW(checkKeyUse("beanie.3", "k", {.type = KeyType::Number, .number = 1.0,
-                                                .range = Range::NonNegative}));
+                                                .range = Range::NonNegative, .max = 1e6}));
+  // and its bound
+  EXPECT_THROW(checkKeyUse("beanie.3", "k", {.type = KeyType::Number, .number = 1.0,
+                                             .range = Range::NonNegative}),
+               std::logic_error);
   EXPECT_THROW(checkKeyUse("render", "crf",
                            {.type = KeyType::Integer, .number = 20.0, .lo = 0, .hi = 63}),
                std::logic_error);
