@@ -53,7 +53,7 @@ struct KeyUse {
   int count = -1;                 // Numbers of a fixed size
 };
 
-// `section` is the Section's dotted path ("beanie.2", "panel.1", "" for the top level, which
+// `section` is the Section's dotted path ("beanie.2", "figure.panel.1", "" for the top level, which
 // holds sections and is not checked). Throws std::logic_error when the use and the table differ.
 void checkKeyUse(const std::string& section, const std::string& key, const KeyUse& use);
 // Every key of the section asked for, and nothing else (called by Section::finish()).

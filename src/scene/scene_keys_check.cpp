@@ -11,14 +11,15 @@
 namespace ambient::scene {
 namespace {
 
-// "beanie.2" -> "beanie", "panel.1" -> "panel": the table has no [[array]] numbers
+// "beanie.2" -> "beanie", "figure.panel.1" -> "panel": the table names an [[array]] by its
+// last part, without numbers
 std::string tablePath(const std::string& section) {
   const size_t dot = section.rfind('.');
   if (dot == std::string::npos) return section;
   const std::string tail = section.substr(dot + 1);
-  if (!tail.empty() && tail.find_first_not_of("0123456789") == std::string::npos)
-    return section.substr(0, dot);
-  return section;
+  if (tail.empty() || tail.find_first_not_of("0123456789") != std::string::npos) return section;
+  const std::string array = section.substr(0, dot);
+  return array.substr(array.rfind('.') + 1);  // npos + 1 = 0: a top-level array
 }
 
 // the table's keys, then those of systems registered besides the built-in ones

@@ -72,6 +72,9 @@ std::string Section::where(const std::string& key) const {
         if (k.compare(0, dotted.size() + 1, dotted + ".") == 0) return origin;
     }
     if (table_->source().begin.line) return position(src_->path, table_->source());
+    // a key missing from a section that only --set created: the option that created it
+    for (auto&& [k, origin] : src_->overridden)
+      if (k.compare(0, dotted_.size() + 1, dotted_ + ".") == 0) return origin;
   }
   return src_->path;
 }
@@ -242,7 +245,7 @@ std::vector<Section> Section::tables(const std::string& key) {
   int i = 1;
   for (const toml::node& e : *a) {
     const std::string idx = std::to_string(i++);
-    out.emplace_back(src_, e.as_table(), key + "." + idx, "[[" + key + "]] " + idx);
+    out.emplace_back(src_, e.as_table(), dotted + "." + idx, "[[" + dotted + "]] " + idx);
   }
   return out;
 }
