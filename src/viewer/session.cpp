@@ -117,31 +117,54 @@ bool Session::branchSimulation(const std::string& key, const Timeline& before) {
 }
 
 std::optional<std::string> Session::edit(const std::string& key, const std::string& value) {
-  // the validator decides; a refusal leaves the scene as it was
-  scene::SceneSpec candidate;
-  try {
-    candidate = doc_->spec(edits_.with(key, value));
-  } catch (const scene::SceneError& e) {
-    refusals_[key] = e.what();
-    return std::string(e.what());
-  }
-  refusals_.erase(key);
-  edits_.set(key, value);
-  applySpec(std::move(candidate), Edits::affectsSimulation(key), key);
-  return std::nullopt;
+  // the validator decides; a refusal (of any kind) is kept for the panel
+  Edits next = edits_;
+  next.set(key, value);
+  const std::optional<std::string> refused = applyEdits(std::move(next), key, Edits::affectsSimulation(key));
+  if (refused) refusals_.set(key, *refused);
+  else refusals_.erase(key);
+  return refused;
 }
 
 std::optional<std::string> Session::unedit(const std::string& key) {
   if (!edits_.has(key)) return std::nullopt;
-  scene::SceneSpec candidate;
+  Edits next = edits_;
+  next.erase(key);
+  const std::optional<std::string> refused = applyEdits(std::move(next), key, Edits::affectsSimulation(key));
+  if (refused) refusals_.set(key, *refused);
+  else refusals_.erase(key);
+  return refused;
+}
+
+std::optional<std::string> Session::applyEdits(Edits next, const std::string& key, bool restart_simulation) {
+  // the validator first (it throws SceneError; a bug anywhere below it, anything), then the
+  // session takes the scene
   try {
-    candidate = doc_->spec(edits_.without(key));
-  } catch (const scene::SceneError& e) {
+    scene::SceneSpec candidate = doc_->spec(next.overrides());
+    commit(doc_, std::move(next), std::move(candidate), key, restart_simulation);
+  } catch (const std::exception& e) {
     return std::string(e.what());
   }
-  edits_.erase(key);
-  applySpec(std::move(candidate), Edits::affectsSimulation(key), key);
   return std::nullopt;
+}
+
+void Session::commit(std::shared_ptr<const scene::SceneDocument> doc, Edits edits, scene::SceneSpec spec,
+                     const std::string& key, bool restart_simulation) {
+  std::shared_ptr<const scene::SceneDocument> last_doc = doc_;
+  Edits last_edits = edits_;
+  scene::SceneSpec last_spec = spec_;
+  try {
+    doc_ = std::move(doc);
+    edits_ = std::move(edits);
+    applySpec(std::move(spec), restart_simulation, key);
+    // the picture now, so that a scene it cannot draw fails here and not in every render()
+    picture_ = makePicture(spec_, width_, height_);
+  } catch (...) {
+    doc_ = std::move(last_doc);
+    edits_ = std::move(last_edits);
+    applySpec(std::move(last_spec), true);
+    throw;
+  }
 }
 
 bool Session::waitForSimulation(double timeout_s) const { return history_.waitForComplete(generation_, timeout_s); }
@@ -169,11 +192,10 @@ bool Session::reloadIfChanged() {
   try {
     auto doc = std::make_shared<scene::SceneDocument>(scene_path_);
     scene::SceneSpec spec = doc->spec(edits_.overrides());
-    doc_ = std::move(doc);
+    commit(std::move(doc), edits_, std::move(spec), "", true);
     reload_error_.clear();
-    applySpec(std::move(spec), true);
     message_ = "reloaded " + scene_path_;
-  } catch (const scene::SceneError& e) {
+  } catch (const std::exception& e) {
     reload_error_ = e.what();
   }
   return true;
@@ -254,9 +276,10 @@ std::optional<CameraView> Session::camera() const {
 }
 
 void Session::setCamera(const CameraView& c) {
-  for (const auto& [key, value] : cameraKeys(c)) edits_.set(key, value);
-  scene::SceneSpec s = doc_->spec(edits_.overrides());
-  applySpec(std::move(s), false);
+  // a camera the scene refuses (beyond the bounds of view.center, view.span) stays unchanged
+  Edits next = edits_;
+  for (const auto& [key, value] : cameraKeys(c)) next.set(key, value);
+  (void)applyEdits(std::move(next), "view.camera", false);
 }
 
 std::optional<CameraView> Session::currentCamera() const {
@@ -281,10 +304,11 @@ void Session::zoom(float x, float y, double factor) {
 }
 
 void Session::fit() {
-  edits_.erase("view.center");
-  edits_.erase("view.span");
-  edits_.set("view.camera", "\"fit\"");
-  applySpec(doc_->spec(edits_.overrides()), false);
+  Edits next = edits_;
+  next.erase("view.center");
+  next.erase("view.span");
+  next.set("view.camera", "\"fit\"");
+  if (const auto refused = applyEdits(std::move(next), "view.camera", false)) message_ = *refused;
 }
 
 // --- rendering

@@ -21,6 +21,7 @@
 #include "viewer/input.h"
 #include "viewer/perturb.h"
 #include "viewer/playback.h"
+#include "viewer/refusals.h"
 #include "viewer/sim_worker.h"
 #include "viewer/sweep_curve.h"
 #include "viewer/video_export.h"
@@ -86,10 +87,12 @@ class Session {
   // Applies `key` = `value` (TOML text, as --set takes it) if the scene's validator accepts it;
   // an edit of the simulation starts it again from t = 0, or with resimulateFromPlayhead() on,
   // continues from the state at the playhead (a branch, see below). Returns the validator's
-  // message when it refuses (the scene is then unchanged), nothing when accepted.
+  // message when it refuses, or that of any other exception on the way (the scene and the
+  // edits are then as they were), nothing when accepted. Never throws for a bad key or value.
   std::optional<std::string> edit(const std::string& key, const std::string& value);
   std::optional<std::string> unedit(const std::string& key);
-  const std::map<std::string, std::string>& refusals() const { return refusals_; }
+  // the refusal of each key's last edit, for the most recently refused Refusals::kMaxKeys keys
+  const std::map<std::string, std::string>& refusals() const { return refusals_.byKey(); }
   const scene::SceneSpec& spec() const { return spec_; }
   // Re-simulate from the playhead (default off: from t = 0). On, an edit of a parameter keeps
   // the history up to the sample at the playhead and continues from its state with the new
@@ -184,6 +187,13 @@ class Session {
  private:
   // restart: simulate again; branch: an edit of `key` that may continue from the playhead
   void applySpec(scene::SceneSpec spec, bool restart_simulation, const std::string& edited_key = "");
+  // The scene with the edits `next` (after an edit of `key`), if it loads and the session takes
+  // it; else the message of the exception, and the scene and the edits stay as they were.
+  std::optional<std::string> applyEdits(Edits next, const std::string& key, bool restart_simulation);
+  // Makes `doc` with `edits` (giving `spec`) the session's scene; an exception on the way puts
+  // the scene before back and passes on.
+  void commit(std::shared_ptr<const scene::SceneDocument> doc, Edits edits, scene::SceneSpec spec,
+              const std::string& key, bool restart_simulation);
   bool branchSimulation(const std::string& edited_key, const Timeline& before);
   void updateSweep();
   void addSweepPlot(viz::Frame& frame);
@@ -235,7 +245,7 @@ class Session {
   long shown_sample_ = -1, shown_generation_ = -1;
   image::Image image_;
   PanelsShown panels_;
-  std::map<std::string, std::string> refusals_;  // key -> the validator's message
+  Refusals refusals_;
   std::map<std::string, std::array<float, 4>> widgets_;
   std::vector<std::string> columns_;
   int plot_column_ = 0;

@@ -52,25 +52,19 @@ std::optional<std::string> Session::recordEvent(const std::string& table) { retu
 
 std::optional<std::string> Session::recordEvents(const std::vector<std::string>& tables) {
   // the validator decides, as for an edit; then the run starts again with the events in it
-  std::vector<std::string> overrides = edits_.overrides();
-  for (const std::string& t : tables) overrides.push_back("event+=" + t);
-  scene::SceneSpec candidate;
-  try {
-    candidate = doc_->spec(overrides);
-  } catch (const scene::SceneError& e) {
-    message_ = e.what();
-    return std::string(e.what());
-  }
-  for (const std::string& t : tables) edits_.append("event", t);
-  applySpec(std::move(candidate), true);
-  return std::nullopt;
+  Edits next = edits_;
+  for (const std::string& t : tables) next.append("event", t);
+  const std::optional<std::string> refused = applyEdits(std::move(next), "", true);
+  if (refused) message_ = *refused;
+  return refused;
 }
 
 void Session::clearEvents() {
   if (recordedEvents().empty()) return;
-  edits_.erase("event+");
-  applySpec(doc_->spec(edits_.overrides()), true);
-  message_ = "perturbations cleared";
+  Edits next = edits_;
+  next.erase("event+");
+  const std::optional<std::string> refused = applyEdits(std::move(next), "", true);
+  message_ = refused ? *refused : "perturbations cleared";
 }
 
 std::optional<std::string> Session::fireEjection() {

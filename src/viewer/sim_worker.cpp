@@ -2,6 +2,8 @@
 #include "viewer/sim_worker.h"
 
 #include <algorithm>
+#include <exception>
+#include <string>
 
 namespace ambient::viewer {
 
@@ -26,6 +28,16 @@ void SimWorker::branch(std::vector<RunSegment> segments, long generation, long k
 }
 
 void SimWorker::run(const Job& job) {
+  // a model that throws (a scene it cannot run, past the validator) fails the run as a failed
+  // step does, instead of ending the thread and with it the program
+  try {
+    simulate(job);
+  } catch (const std::exception& e) {
+    history_.finish(job.generation, std::string("simulation failed: ") + e.what());
+  }
+}
+
+void SimWorker::simulate(const Job& job) {
   // the grid `ambient render` samples trails on, up to t_end exactly, so that the history holds
   // the very states a render of the same scene computes
   const Timeline tl = Timeline::of(job.segments.front().spec);
@@ -47,7 +59,7 @@ void SimWorker::run(const Job& job) {
       if (stepper.continueWith(job.segments[++segment].spec)) continue;
       rhs_ += stepper.rhsEvaluations();
       history_.refuseBranch(job.generation);
-      run(Job{{RunSegment{job.segments.back().spec, 0}}, job.generation, 0});
+      simulate(Job{{RunSegment{job.segments.back().spec, 0}}, job.generation, 0});
       return;
     }
     if (t >= tl.t_end) break;

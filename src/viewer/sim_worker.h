@@ -44,6 +44,7 @@ class SimWorker {
     long keep = 0;  // samples the history holds already
   };
   void run(const Job& job);
+  void simulate(const Job& job);
 
   History& history_;
   std::atomic<long> latest_{0};  // generation of the newest job
