@@ -28,6 +28,11 @@ ambient_cli(misleading_messages misleading_messages.sh)
 ambient_cli(ignored_options ignored_options.sh)
 ambient_cli(colour_names colour_names.sh)
 ambient_cli(limits limits.sh)
+# every scene key with extreme and malformed values through render --set: exit 0, 2 or 3 only
+ambient_cli(extreme_values extreme_values.sh)
+# ~630 process starts: minutes on a loaded machine
+math(EXPR ambient_extreme_timeout "${ambient_cli_timeout} * 3")
+set_tests_properties(cli_extreme_values PROPERTIES TIMEOUT ${ambient_extreme_timeout})
 ambient_cli(faults faults.sh)
 # vector figures: SCENE, the lowest PSNR (dB) of the pdftoppm raster against the PNG, labels
 ambient_cli(vector_fig3_5 vector_figure.sh fig3_5_frequency_response 28
