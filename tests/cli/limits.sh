@@ -15,9 +15,12 @@ refused() {
 }
 
 # the mutation run's hang: minutes of sampling and growing memory before the limit
-refused duration render "$SCENE" -o out.mp4 --set render.duration=99999999999
-contains duration duration.err "--set render.duration=99999999999: 'duration' in [render] is 1e+11 s: 3e+12 frames at 30 fps, more than the 100000 frames ambient renders"
-refused duration-still render "$SCENE" -o out.png --at 1 --set render.duration=99999999999
+refused duration render "$SCENE" -o out.mp4 --set render.duration=999999
+contains duration duration.err "--set render.duration=999999: 'duration' in [render] is 999999 s: 29999971 frames at 30 fps, more than the 100000 frames ambient renders"
+# beyond that, the bound of every time
+refused duration-bound render "$SCENE" -o out.mp4 --set render.duration=99999999999
+contains duration-bound duration-bound.err "--set render.duration=99999999999: 'duration' in [render] must be at most 1e6 (got 1e+11)"
+refused duration-still render "$SCENE" -o out.png --at 1 --set render.duration=999999
 contains duration-still duration-still.err "more than the 100000 frames ambient renders"
 
 # in a file, the message is located at the key
@@ -29,8 +32,8 @@ contains duration-file duration-file.err "long.toml:30:1: 'duration' in [render]
 refused t_end render "$SCENE" -o out.mp4 --set render.duration=0 --set simulate.t_end=1e6
 contains t_end t_end.err "[simulate] t_end = 1000000 s plays as 30000001 frames at 30 fps, more than the 100000 frames ambient renders: set 'duration' in [render] (s of video)"
 
-refused sweep-seconds render "$FIG35" --sweep -o out.mp4 --set render.sweep_seconds=1e9
-contains sweep-seconds sweep-seconds.err "--set render.sweep_seconds=1e9: 'sweep_seconds' in [render] is 1e+09 s: 3e+10 frames per sweep value at 30 fps, more than the 100000 frames ambient renders"
+refused sweep-seconds render "$FIG35" --sweep -o out.mp4 --set render.sweep_seconds=999999
+contains sweep-seconds sweep-seconds.err "--set render.sweep_seconds=999999: 'sweep_seconds' in [render] is 999999 s: 29999970 frames per sweep value at 30 fps, more than the 100000 frames ambient renders"
 
 # render --sweep: values times sweep_seconds of frames each
 refused sweep-frames render "$FIG35" --sweep -o out.mp4 --set render.sweep_seconds=3000
