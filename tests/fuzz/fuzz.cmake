@@ -17,3 +17,7 @@ ambient_fuzz(scene_events scene_events_fuzz.cpp ambient_scene ambient_sim)
 # the parser alone (no session, no network): its one source file
 ambient_fuzz(serve_messages serve_messages_fuzz.cpp)
 target_sources(fuzz_serve_messages PRIVATE ${PROJECT_SOURCE_DIR}/src/web/messages.cpp)
+# a live session (off-screen, OSMesa) edited through the page's message parser
+ambient_fuzz(session_edit session_edit_fuzz.cpp ambient_viewer)
+target_sources(fuzz_session_edit PRIVATE ${PROJECT_SOURCE_DIR}/src/web/messages.cpp)
+target_compile_definitions(fuzz_session_edit PRIVATE AMBIENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
