@@ -11,14 +11,15 @@
 namespace ambient::scene {
 namespace {
 
-// "beanie.2" -> "beanie", "panel.1" -> "panel": the table has no [[array]] numbers
+// "beanie.2" -> "beanie", "figure.panel.1" -> "panel": the table names an [[array]] by its
+// last part, without numbers
 std::string tablePath(const std::string& section) {
   const size_t dot = section.rfind('.');
   if (dot == std::string::npos) return section;
   const std::string tail = section.substr(dot + 1);
-  if (!tail.empty() && tail.find_first_not_of("0123456789") == std::string::npos)
-    return section.substr(0, dot);
-  return section;
+  if (tail.empty() || tail.find_first_not_of("0123456789") != std::string::npos) return section;
+  const std::string array = section.substr(0, dot);
+  return array.substr(array.rfind('.') + 1);  // npos + 1 = 0: a top-level array
 }
 
 // the table's keys, then those of systems registered besides the built-in ones
@@ -41,16 +42,6 @@ bool tableHasSection(const std::string& section) {
                            const std::string& what) {
   throw std::logic_error("scene key table (src/scene/scene_keys.cpp) and the reader of '" +
                          section + "." + key + "' disagree: " + what);
-}
-
-std::string rangeText(Range r) {
-  switch (r) {
-    case Range::Positive: return "> 0";
-    case Range::NonNegative: return "≥ 0";
-    case Range::Unit: return "0 … 1";
-    case Range::Any: break;
-  }
-  return "";
 }
 
 // the table's limits are `want`, or `want` followed by ", further conditions"
@@ -93,15 +84,19 @@ void checkLimits(const KeyInfo& k, const std::string& section, const KeyUse& use
   std::string want;
   bool exact = false;
   if (use.type == KeyType::Number) {
-    want = rangeText(use.range);
+    want = limitsText(use.range, use.max);
   } else if (use.type == KeyType::Integer) {
     want = std::to_string(use.lo) + " … " + std::to_string(use.hi);
   } else if (use.type == KeyType::Choice && use.choices) {
     for (const std::string& c : *use.choices)
       if (!c.empty()) want += (want.empty() ? "" : ", ") + c;
     exact = true;
-  } else if (use.type == KeyType::Numbers && use.count > 0 && k.type == KeyType::Numbers) {
-    want = std::to_string(use.count) + " numbers";
+  } else if (use.type == KeyType::Numbers && k.type == KeyType::Numbers) {
+    // "2 numbers", "2 numbers, -1e6 … 1e6", or the bounds alone for a list of any length
+    const std::string count = use.count > 0 ? std::to_string(use.count) + " numbers" : "";
+    const std::string bounds = limitsText(use.range, use.max);
+    want = count + (count.empty() || bounds.empty() ? "" : ", ") + bounds;
+    if (want.empty()) return;
   } else {
     return;
   }
@@ -111,6 +106,27 @@ void checkLimits(const KeyInfo& k, const std::string& section, const KeyUse& use
 }
 
 }  // namespace
+
+std::string boundText(double v) {
+  // powers of ten from 1e4 as "1e6"; anything else as printf's %g
+  const double e = std::round(std::log10(v));
+  if (e >= 4 && v == std::pow(10.0, e)) return "1e" + std::to_string(static_cast<int>(e));
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+std::string limitsText(Range range, double max) {
+  const bool bounded = std::isfinite(max);
+  const std::string m = bounded ? boundText(max) : "";
+  switch (range) {
+    case Range::Positive: return bounded ? "> 0, ≤ " + m : "> 0";
+    case Range::NonNegative: return bounded ? "0 … " + m : "≥ 0";
+    case Range::Unit: return "0 … 1";
+    case Range::Any: break;
+  }
+  return bounded ? "-" + m + " … " + m : "";
+}
 
 void checkKeyUse(const std::string& section, const std::string& key, const KeyUse& use) {
   if (section.empty()) return;  // the top level holds sections

@@ -45,6 +45,7 @@ class SimWorker {
   };
   void runUnlessStopped(const Job& job);  // run, ended by a stop request
   void run(const Job& job);
+  void simulate(const Job& job);
 
   History& history_;
   std::atomic<long> latest_{0};  // generation of the newest job

@@ -21,3 +21,7 @@ target_sources(fuzz_serve_messages PRIVATE ${PROJECT_SOURCE_DIR}/src/web/message
 ambient_fuzz(serve_request serve_request_fuzz.cpp)
 target_sources(fuzz_serve_request PRIVATE ${PROJECT_SOURCE_DIR}/src/web/access.cpp ${PROJECT_SOURCE_DIR}/src/web/request_guard.cpp
                ${PROJECT_SOURCE_DIR}/src/web/url_text.cpp)
+# a live session (off-screen, OSMesa) edited through the page's message parser
+ambient_fuzz(session_edit session_edit_fuzz.cpp ambient_viewer)
+target_sources(fuzz_session_edit PRIVATE ${PROJECT_SOURCE_DIR}/src/web/messages.cpp)
+target_compile_definitions(fuzz_session_edit PRIVATE AMBIENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
