@@ -358,9 +358,10 @@ TEST_F(SceneErrorsTest, FrameCountLimit) {
 // a table of a long run (simulate, sweep) makes no frames: no frame limit
 TEST_F(SceneErrorsTest, NoFrameLimitForData) {
   std::ofstream(file("long.toml")) << kGood;
-  const auto spec = loadScene(file("long.toml"), {"simulate.t_end=8000", "render.sweep_seconds=1e9"});
+  // (1e6 s, the bound of every time, is 3e7 frames at 30 fps: far past the frame limit)
+  const auto spec = loadScene(file("long.toml"), {"simulate.t_end=8000", "render.sweep_seconds=1e6"});
   EXPECT_EQ(spec.simulate.t_end, 8000);
-  EXPECT_EQ(spec.render.sweep_seconds, 1e9);
+  EXPECT_EQ(spec.render.sweep_seconds, 1e6);
 }
 
 TEST_F(SceneErrorsTest, SweepPointLimit) {
