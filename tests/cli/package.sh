@@ -37,7 +37,10 @@ done
 readelf -d "$BIN" | grep -qiE 'rpath|runpath' && fail "the binary has an RPATH: $(readelf -d "$BIN" | grep -iE 'rpath|runpath')" || pass "no RPATH"
 
 # the unpacked binary, with nothing of this machine's build in reach
-clean() { (cd "$OUTSIDE/work" && env -i PATH=/usr/bin:/bin HOME="$OUTSIDE" LANG=C.UTF-8 "$@"); }
+# (a sanitized build keeps its sanitizer options: its leak suppressions for Mesa among them)
+keep=()
+for v in ASAN_OPTIONS LSAN_OPTIONS UBSAN_OPTIONS; do [ -n "${!v:-}" ] && keep+=("$v=${!v}"); done
+clean() { (cd "$OUTSIDE/work" && env -i PATH=/usr/bin:/bin HOME="$OUTSIDE" LANG=C.UTF-8 "${keep[@]}" "$@"); }
 mkdir -p "$OUTSIDE/work"
 run version 0 clean "$BIN" --version
 run installed-render 0 clean "$BIN" render "$SHARE/ambient/scenes/beanie_passive.toml" -o still.png --at 2 --width 160 --height 90 -q
