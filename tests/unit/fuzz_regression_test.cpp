@@ -10,32 +10,18 @@
 #include <string>
 #include <vector>
 
+#include "fuzz/fuzz_inputs.h"
 #include "fuzz/png_input.h"
 #include "fuzz/scene_events_input.h"
 #include "fuzz/scene_input.h"
 
 namespace fs = std::filesystem;
+using ambient::fuzz::bytesOf;
+using ambient::fuzz::inputsOf;
 
 namespace {
 
-const fs::path kFuzz = fs::path(AMBIENT_SOURCE_DIR) / "tests" / "fuzz";
-
-std::string bytesOf(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-// the files of corpus/TARGET and regressions/TARGET
-std::vector<fs::path> inputsOf(const std::string& target) {
-  std::vector<fs::path> files;
-  for (const char* kind : {"corpus", "regressions"}) {
-    const fs::path dir = kFuzz / kind / target;
-    if (!fs::is_directory(dir)) continue;
-    for (const auto& entry : fs::directory_iterator(dir))
-      if (entry.is_regular_file()) files.push_back(entry.path());
-  }
-  return files;
-}
+const fs::path kFuzz = ambient::fuzz::fuzzDir();
 
 }  // namespace
 

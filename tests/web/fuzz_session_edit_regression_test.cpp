@@ -6,26 +6,18 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <string>
 
+#include "fuzz/fuzz_inputs.h"
 #include "fuzz/session_edit_input.h"
 
 namespace fs = std::filesystem;
 
 TEST(FuzzRegressions, SessionEditInputsAreTakenOrRefusedAndDrawn) {
-  const fs::path fuzz = fs::path(AMBIENT_SOURCE_DIR) / "tests" / "fuzz";
   size_t inputs = 0;
-  for (const char* kind : {"corpus", "regressions"}) {
-    const fs::path dir = fuzz / kind / "session_edit";
-    if (!fs::is_directory(dir)) continue;
-    for (const auto& entry : fs::directory_iterator(dir)) {
-      std::ifstream in(entry.path(), std::ios::binary);
-      const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-      EXPECT_NO_THROW(ambient::fuzz::runSessionEdits(bytes)) << entry.path();
-      ++inputs;
-    }
+  for (const fs::path& f : ambient::fuzz::inputsOf("session_edit")) {
+    EXPECT_NO_THROW(ambient::fuzz::runSessionEdits(ambient::fuzz::bytesOf(f))) << f;
+    ++inputs;
   }
   EXPECT_GE(inputs, 20u) << "the committed session_edit seeds are missing";
 }

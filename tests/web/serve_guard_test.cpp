@@ -4,10 +4,7 @@
 
 #include <unistd.h>
 
-#include <filesystem>
-#include <fstream>
-#include <iterator>
-
+#include "fuzz/fuzz_inputs.h"
 #include "fuzz/serve_request_input.h"
 #include "web/json.h"
 #include "web/request_guard.h"
@@ -78,18 +75,11 @@ TEST(ServeText, Utf8IsCheckedStrictly) {
 
 TEST(ServeGuard, FuzzSeedsAndRegressionsKeepTheirInvariants) {
   // each input through the fuzz target's body, which aborts when an invariant breaks
-  namespace fs = std::filesystem;
-  const fs::path fuzz = fs::path(AMBIENT_SOURCE_DIR) / "tests" / "fuzz";
   int files = 0;
-  for (const char* kind : {"corpus", "regressions"}) {
-    const fs::path dir = fuzz / kind / "serve_request";
-    if (!fs::is_directory(dir)) continue;
-    for (const auto& entry : fs::directory_iterator(dir)) {
-      std::ifstream in(entry.path(), std::ios::binary);
-      const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-      ambient::fuzz::checkServeRequest(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
-      ++files;
-    }
+  for (const auto& f : ambient::fuzz::inputsOf("serve_request")) {
+    const std::string bytes = ambient::fuzz::bytesOf(f);
+    ambient::fuzz::checkServeRequest(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
+    ++files;
   }
   EXPECT_GE(files, 5) << "the committed serve_request seeds and regressions are missing";
   // the regression: a raw NUL in a path is refused like an escaped one

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "fuzz/fuzz_inputs.h"
 #include "fuzz/serve_messages_input.h"
 #include "web/messages.h"
 
@@ -104,19 +105,12 @@ TEST(ServeMessages, OversizedMessagesAreRefused) {
 }
 
 TEST(ServeMessages, FuzzSeedsAndRegressionsParseWithinBounds) {
-  namespace fs = std::filesystem;
-  const fs::path fuzz = fs::path(AMBIENT_SOURCE_DIR) / "tests" / "fuzz";
   int accepted = 0, files = 0;
-  for (const char* kind : {"corpus", "regressions"}) {
-    const fs::path dir = fuzz / kind / "serve_messages";
-    if (!fs::is_directory(dir)) continue;
-    for (const auto& entry : fs::directory_iterator(dir)) {
-      std::ifstream in(entry.path(), std::ios::binary);
-      const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-      ambient::fuzz::parseServeMessage(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
-      ++files;
-      if (!std::holds_alternative<web::Refused>(parseMessage(bytes))) ++accepted;
-    }
+  for (const auto& f : ambient::fuzz::inputsOf("serve_messages")) {
+    const std::string bytes = ambient::fuzz::bytesOf(f);
+    ambient::fuzz::parseServeMessage(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
+    ++files;
+    if (!std::holds_alternative<web::Refused>(parseMessage(bytes))) ++accepted;
   }
   ASSERT_GE(files, 10) << "the committed serve_messages seeds are missing";
   EXPECT_GE(accepted, 10) << "the seeds should be valid messages, one of each type";
