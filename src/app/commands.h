@@ -17,7 +17,8 @@ struct SceneArgs {
 };
 
 struct RenderArgs : SceneArgs {
-  std::string output;              // .mp4 video, .png still, or a directory ending in '/'
+  std::string output;              // .mp4/.gif/.webm/.mov video, .png still, .pdf/.svg figure, or
+                                   // a directory ending in '/'
   std::optional<double> at;        // still: simulated time, s
   std::optional<int> width, height;
   std::optional<double> fps;
@@ -26,6 +27,8 @@ struct RenderArgs : SceneArgs {
   std::string preset;
   std::string data;                // figure stills: the plotted data as CSV
   bool sweep = false;              // the [sweep] animation: each value's run beside the curve
+  std::string quality;             // --quality draft|talk|paper (render_quality.h)
+  bool transparent = false;        // the background left out: alpha in PNG, WebM and MOV
 };
 int runRender(const RenderArgs& args);
 

@@ -35,12 +35,19 @@ void addSceneArgs(CLI::App* cmd, SceneArgs& a) {
 }
 
 CLI::App* addRender(CLI::App& app, RenderArgs& a) {
-  auto* c = app.add_subcommand("render", "Render a scene to an MP4 video, a PNG still, a PNG sequence or a PDF/SVG figure");
+  auto* c = app.add_subcommand("render", "Render a scene to a video (MP4, GIF, WebM, MOV), a PNG still, a PNG sequence or a PDF/SVG figure");
   addSceneArgs(c, a);
   c->add_option("-o,--output", a.output,
-                "out.mp4 (H.264 video), out.png (a still), out/frames/ (PNG sequence), or "
-                "out.pdf / out.svg (a [figure] as a vector figure)")
+                "out.mp4 (H.264), out.gif (looping, 640 px and 20 frames/s unless given), out.webm (VP9), "
+                "out.mov (ProRes), out.png (a still), out/frames/ (PNG sequence), or out.pdf / out.svg "
+                "(a [figure] as a vector figure)")
       ->required();
+  c->add_option("--quality", a.quality,
+                "draft (540p, 24 frames/s, quick), talk (1080p, 30 frames/s) or paper (4K, 60 frames/s): "
+                "size, rate, crf and preset in one word; --width, --fps, --crf, --preset still win");
+  c->add_flag("--transparent", a.transparent,
+              "Leave out the background: alpha in a .png, a PNG sequence, a .webm (VP9 yuva420p) or a .mov "
+              "(ProRes 4444), to lay over slides");
   c->add_option("--at", a.at, "Still: simulated time in s (default: [render] at, else t_end)");
   c->add_option("--width", a.width, "Width in px (videos are rounded up to even)");
   c->add_option("--height", a.height, "Height in px");

@@ -13,6 +13,7 @@
 #include "app/commands.h"
 #include "app/errors.h"
 #include "app/progress.h"
+#include "app/render_quality.h"
 #include "app/signals.h"
 #include "scene/load_scene.h"
 #include "study/animation.h"
@@ -20,6 +21,7 @@
 #include "study/output_path.h"
 #include "study/pipeline.h"
 #include "study/sweep_animation.h"
+#include "output/video_sink.h"
 #include "vector/figure_writer.h"
 
 namespace ambient::app {
@@ -34,11 +36,12 @@ OutputKind outputKind(const std::string& path) {
     return path.size() >= e.size() && path.compare(path.size() - e.size(), e.size(), e) == 0;
   };
   if (ends("/")) return OutputKind::Sequence;
-  if (ends(".mp4")) return OutputKind::Video;
+  if (output::videoFormatOf(path)) return OutputKind::Video;
   if (ends(".png")) return OutputKind::Still;
   if (vector::vectorFormatOf(path)) return OutputKind::Vector;
   throw UsageError("cannot tell what to write from '" + path +
-                   "': use a .mp4 video, a .png still, a .pdf or .svg figure, or a directory ending in '/'");
+                   "': use a .mp4, .gif, .webm or .mov video, a .png still, a .pdf or .svg figure, or a "
+                   "directory ending in '/'");
 }
 
 const std::vector<std::string> kPresets = {"ultrafast", "superfast", "veryfast", "faster", "fast",
@@ -62,10 +65,19 @@ std::vector<std::string> overridesFor(const RenderArgs& a) {
 }
 
 // the validated spec; an error about a value that a render option set names that option
-// ("--width 0: ..."), not the --set it became
+// ("--width 0: ..."), not the --set it became. --quality and a GIF's defaults go first, so
+// that the user's own --set and options win.
 scene::SceneSpec specFor(const scene::SceneDocument& doc, const RenderArgs& a) {
   try {
-    return doc.spec(overridesFor(a));
+    std::vector<std::string> sets = overridesFor(a);
+    if (!a.quality.empty() || output::videoFormatOf(a.output) == output::VideoFormat::Gif) {
+      const scene::SceneSpec base = doc.spec(sets);
+      const int w = base.render.width, h = base.render.height;
+      std::vector<std::string> first = qualityOverrides(a, w, h);
+      for (std::string& s : gifOverrides(a, w, h, base.render.fps)) first.push_back(std::move(s));
+      sets.insert(sets.begin(), first.begin(), first.end());
+    }
+    return doc.spec(sets);
   } catch (const scene::SceneError& e) {
     std::string message = e.what();
     const std::pair<const char*, bool> given[] = {{"width", a.width.has_value()},
@@ -146,6 +158,7 @@ int renderFrames(const scene::SceneSpec& spec, const RenderArgs& args, OutputKin
   job.rasterizer_threads = kind == OutputKind::Video && spec.render.msaa == 0 ? 0 : -1;
   job.output = kind == OutputKind::Video ? study::FrameOutput::Video : study::FrameOutput::Sequence;
   job.path = args.output;
+  job.transparent = args.transparent;
   job.first = first;
   job.last = last;
   job.frameAt = frameAt;
@@ -232,17 +245,35 @@ void checkStillOptions(const scene::SceneSpec& spec, const RenderArgs& args, Out
                      "figure.width_in/height_in)");
 }
 
+// --transparent: the scene's background colour with alpha 0, for outputs that keep alpha
+void leaveOutBackground(scene::SceneSpec& spec, const RenderArgs& args, OutputKind kind) {
+  const auto format = output::videoFormatOf(args.output);
+  if (kind == OutputKind::Video && !output::videoFormatHasAlpha(*format))
+    throw UsageError(std::string("--transparent: ") + output::videoFormatName(*format) +
+                     " has no alpha channel; write a .webm or .mov video, a .png still or a PNG sequence "
+                     "(a directory ending in '/')");
+  // a [figure] scene's .png is its figure; its videos draw the system
+  const bool figure = kind == OutputKind::Still && spec.figure.present && !args.at && !args.sweep;
+  if (kind == OutputKind::Vector || figure || args.sweep)
+    throw UsageError("--transparent leaves out the background of the system's view; a [figure] or a --sweep "
+                     "keeps its panels' backgrounds (for a figure's still use --at T, which draws the system)");
+  spec.view.background.a = 0;
+}
+
 }  // namespace
 
 int runRender(const RenderArgs& args) {
   const OutputKind kind = outputKind(args.output);
   const scene::SceneDocument doc(args.scene, scene::SpecUse::Frames);
   scene::SceneSpec spec = specFor(doc, args);
-  // H.264 in yuv420p needs even sizes: round up and say so
-  if (kind == OutputKind::Video && (spec.render.width % 2 || spec.render.height % 2)) {
+  if (args.transparent) leaveOutBackground(spec, args, kind);
+  // yuv420p (and ProRes' 4:2:2) needs even sizes: round up and say so
+  const auto format = output::videoFormatOf(args.output);
+  if (kind == OutputKind::Video && format != output::VideoFormat::Gif &&
+      (spec.render.width % 2 || spec.render.height % 2)) {
     const int w = spec.render.width + spec.render.width % 2;
     const int h = spec.render.height + spec.render.height % 2;
-    note(args.quiet, "H.264 needs even dimensions: rendering " + std::to_string(w) + "x" +
+    note(args.quiet, std::string(output::videoFormatName(*format)) + " needs even dimensions: rendering " + std::to_string(w) + "x" +
                          std::to_string(h) + " instead of " + std::to_string(spec.render.width) +
                          "x" + std::to_string(spec.render.height));
     spec.render.width = w;

@@ -17,6 +17,15 @@ std::string avError(int code) {
   return text;
 }
 
+void quietFfmpegLog() {
+  // encoders and muxers print statistics (and libvpx its version) at info level; keep stderr
+  // for warnings, unless the process already chose a level of its own
+  static std::once_flag quiet;
+  std::call_once(quiet, [] {
+    if (av_log_get_level() == AV_LOG_INFO) av_log_set_level(AV_LOG_WARNING);
+  });
+}
+
 CodecContextPtr openH264Encoder(const Mp4Options& options, bool global_header, const char* tune) {
   // validate what libx264 would otherwise reject with a vaguer message
   if (options.width <= 0 || options.height <= 0 || options.width % 2 != 0 ||
@@ -27,12 +36,7 @@ CodecContextPtr openH264Encoder(const Mp4Options& options, bool global_header, c
   if (options.fps <= 0)
     throw EncodeError("fps must be positive, got " + std::to_string(options.fps));
 
-  // x264 and the muxer print statistics at info level; keep stderr for warnings, unless the
-  // process already chose a level of its own
-  static std::once_flag quiet;
-  std::call_once(quiet, [] {
-    if (av_log_get_level() == AV_LOG_INFO) av_log_set_level(AV_LOG_WARNING);
-  });
+  quietFfmpegLog();
 
   const AVCodec* codec = avcodec_find_encoder_by_name("libx264");
   if (codec == nullptr) throw EncodeError("libx264 is not available in this libavcodec");

@@ -28,6 +28,10 @@ using CodecContextPtr = std::unique_ptr<AVCodecContext, CodecContextDeleter>;
 using FramePtr = std::unique_ptr<AVFrame, FrameDeleter>;
 using PacketPtr = std::unique_ptr<AVPacket, PacketDeleter>;
 
+// Lowers FFmpeg's log level from the default (info) to warnings, once, unless the process
+// chose another level itself.
+void quietFfmpegLog();
+
 // An opened libx264 encoder: yuv420p, time base 1/fps, BT.709 primaries/transfer/matrix tags,
 // limited (MPEG) range, with options.crf, preset, profile and threads. `global_header` for
 // containers that want the SPS/PPS out of band (MP4). Throws EncodeError with the reason.

@@ -5,9 +5,11 @@
 #include <exception>
 #include <thread>
 
+#include "image/alpha.h"
 #include "output/bounded_queue.h"
 #include "output/mp4_sink.h"
 #include "output/png_sink.h"
+#include "output/video_sink.h"
 #include "render/offscreen_renderer.h"
 #include "sim/stop.h"
 #include "study/output_path.h"
@@ -28,7 +30,8 @@ void call(const std::function<void()>& f) {
 
 void writeStill(const viz::Frame& frame, int msaa, const std::string& path) {
   render::OffscreenRenderer renderer({frame.width, frame.height, msaa});
-  const image::Image image = renderer.draw(frame);
+  image::Image image = renderer.draw(frame);
+  image::unpremultiply(image);  // a transparent background's edges, as PNG stores them
   makeParentDirectories(path);
   auto sink = output::makePngSink(path);
   sink->write(image, 0);
@@ -44,7 +47,8 @@ PipelineResult runPipeline(const scene::RenderSpec& spec, const PipelineJob& job
 
   std::unique_ptr<output::FrameSink> sink;
   output::Mp4Sink* video = nullptr;  // the sink when it takes frames in bands
-  if (is_video) {
+  const output::VideoFormat format = output::videoFormatOf(job.path).value_or(output::VideoFormat::Mp4);
+  if (is_video && format == output::VideoFormat::Mp4) {
     output::Mp4Options o;
     o.width = w;
     o.height = h;
@@ -55,6 +59,11 @@ PipelineResult runPipeline(const scene::RenderSpec& spec, const PipelineJob& job
     auto mp4 = output::makeMp4Sink(job.path, o);
     if (spec.msaa == 0) video = mp4.get();  // banded read back is single-sampled only
     sink = std::move(mp4);
+  } else if (is_video) {
+    // GIF, WebM, MOV: whole frames, alpha kept where the job asks for it
+    output::VideoOptions o{w, h, static_cast<int>(std::lround(spec.fps)), spec.crf, spec.preset, job.transparent};
+    makeParentDirectories(job.path);
+    sink = output::makeVideoSink(job.path, format, o);
   } else {
     const auto level = spec.png == scene::PngLevel::Small ? image::PngLevel::Small : image::PngLevel::Fast;
     sink = output::makePngSequenceSink(job.path, level, 2);
@@ -96,6 +105,7 @@ PipelineResult runPipeline(const scene::RenderSpec& spec, const PipelineJob& job
         // draw into a buffer the sink has finished with and hand it over without a copy
         image::Image img = sink->spare();
         renderer.draw(item->frame, img);
+        if (job.transparent) image::unpremultiply(img);  // premultiplied blending -> straight alpha
         sink->submit(std::move(img), index);
       }
       ++result.written;

@@ -19,9 +19,11 @@ enum class FrameOutput { Sequence, Video };
 
 struct PipelineJob {
   FrameOutput output = FrameOutput::Sequence;
-  std::string path;              // the .mp4 file, or the directory of the PNG sequence
+  std::string path;              // the video (.mp4, .gif, .webm, .mov), or the PNG sequence's directory
   int first = 0, last = 0;       // frames [first, last); a video numbers them from 0
   std::function<viz::Frame(int)> frameAt;  // on the simulation thread, i increasing
+  bool transparent = false;      // frames over a transparent background: alpha kept (PNG,
+                                 // WebM, MOV), straight as files store it
   int rasterizer_threads = -1;   // llvmpipe's LP_NUM_THREADS (render::RenderOptions; -1: as set)
 };
 

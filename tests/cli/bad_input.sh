@@ -51,9 +51,9 @@ absent options crf.mp4
 absent options preset.mp4
 
 # outputs the CLI cannot write, and options that do not fit the output
-run extension 2 "$AMBIENT" render "$SCENE" -o out.gif
-contains extension extension.err "out.gif"
-absent extension out.gif
+run extension 2 "$AMBIENT" render "$SCENE" -o out.avi
+contains extension extension.err "out.avi"
+absent extension out.avi
 run frames-still 2 "$AMBIENT" render "$SCENE" -o still.png --frames 0:3
 run frames-range 2 "$AMBIENT" render "$SCENE" -o range/ --frames 5:3
 run frames-syntax 2 "$AMBIENT" render "$SCENE" -o range/ --frames 3

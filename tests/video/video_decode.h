@@ -6,6 +6,7 @@
 extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
+#include <libavutil/pixdesc.h>
 #include <libswscale/swscale.h>
 }
 
@@ -31,6 +32,8 @@ struct Decoded {
   int64_t stream_frames = 0;  // nb_frames from the container
   double duration_s = 0.0;
   std::vector<Image> frames;  // decoded and converted back to RGBA with BT.709, limited range
+  std::string decoded_pix_fmt;  // of the decoded frames (VP9's alpha shows only here)
+  std::string alpha_mode;       // the stream's alpha_mode tag (WebM with alpha: "1")
 };
 
 // yuv420p -> RGBA the way a player would for these tags
@@ -48,7 +51,9 @@ inline Image toRgba(const AVFrame* f) {
   return im;
 }
 
-inline Decoded decodeVideo(const std::string& path) {
+// `decoder` names the decoder (libvpx-vp9 reads VP9's alpha, the built-in vp9 decoder does
+// not); nullptr: the codec's default
+inline Decoded decodeVideo(const std::string& path, const char* decoder = nullptr) {
   Decoded out;
   AVFormatContext* fmt = nullptr;
   if (avformat_open_input(&fmt, path.c_str(), nullptr, nullptr) < 0) {
@@ -72,16 +77,20 @@ inline Decoded decodeVideo(const std::string& path) {
   out.space = par->color_space, out.range = par->color_range;
   out.stream_frames = fmt->streams[s]->nb_frames;
   out.duration_s = fmt->duration / double(AV_TIME_BASE);
+  if (AVDictionaryEntry* e = av_dict_get(fmt->streams[s]->metadata, "alpha_mode", nullptr, 0)) out.alpha_mode = e->value;
 
   // decode every frame
-  const AVCodec* codec = avcodec_find_decoder(par->codec_id);
+  const AVCodec* codec = decoder ? avcodec_find_decoder_by_name(decoder) : avcodec_find_decoder(par->codec_id);
   AVCodecContext* dec = avcodec_alloc_context3(codec);
   avcodec_parameters_to_context(dec, par);
   EXPECT_EQ(avcodec_open2(dec, codec, nullptr), 0);
   AVPacket* pkt = av_packet_alloc();
   AVFrame* frame = av_frame_alloc();
   auto receive = [&] {
-    while (avcodec_receive_frame(dec, frame) == 0) out.frames.push_back(toRgba(frame));
+    while (avcodec_receive_frame(dec, frame) == 0) {
+      out.decoded_pix_fmt = av_get_pix_fmt_name(AVPixelFormat(frame->format));
+      out.frames.push_back(toRgba(frame));
+    }
   };
   while (av_read_frame(fmt, pkt) >= 0) {
     if (pkt->stream_index == s) avcodec_send_packet(dec, pkt);
