@@ -12,6 +12,7 @@ ambient_packages=(
   libglfw3-dev xvfb xauth xdotool imagemagick
   clang libclang-rt-14-dev
   libboost-dev libturbojpeg0-dev chromium nodejs curl
+  slurm-wlm munge
 )
 
 ambient_install_deps() {

@@ -26,6 +26,7 @@ ambient_test_folder(video video ambient_bench ambient_output ambient_image PkgCo
 
 include(golden/golden.cmake)
 include(cli/cli.cmake)
+include(cluster/cluster.cmake)
 ambient_test_folder(viewer viewer ambient_viewer)
 # `ambient serve`: its pieces without a network, then the server in chromium and under abuse
 ambient_test_folder(web serve ambient_web ambient_output PkgConfig::LIBAV)

@@ -18,6 +18,7 @@
 #include "scene/scene_error.h"
 #include "viewer/panels.h"
 #include "sim/stop.h"
+#include "app/cluster_cli.h"
 
 using namespace ambient;
 using namespace ambient::app;
@@ -246,6 +247,8 @@ int main(int argc, char** argv) {
   BenchArgs bench;
   SceneKeysArgs scene_keys;
   SnapshotArgs snapshot;
+  ConcatArgs concat;
+  ClusterArgs cluster;
   auto* c_render = addRender(app, render);
   auto* c_simulate = addSimulate(app, simulate);
   auto* c_sweep = addSweep(app, sweep);
@@ -255,6 +258,8 @@ int main(int argc, char** argv) {
   auto* c_bench = addBench(app, bench);
   auto* c_scene_keys = addSceneKeys(app, scene_keys);
   auto* c_snapshot = addSnapshot(app, snapshot);
+  auto* c_concat = addConcat(app, concat);
+  auto* c_cluster = addCluster(app, cluster);
 
   try {
     app.parse(argc, argv);
@@ -278,6 +283,8 @@ int main(int argc, char** argv) {
     if (c_bench->parsed()) return runBench(bench);
     if (c_scene_keys->parsed()) return runSceneKeys(scene_keys);
     if (c_snapshot->parsed()) return runSnapshot(snapshot);
+    if (c_concat->parsed()) return runConcat(concat);
+    if (c_cluster->parsed()) return runCluster(cluster);
   } catch (const sim::Stopped& e) {
     const char* name = e.signal() == SIGINT ? "SIGINT" : e.signal() == SIGTERM ? "SIGTERM" : "a signal";
     return fail(128 + e.signal(), std::string("stopped by ") + name + " before the output was complete; nothing written");

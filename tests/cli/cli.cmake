@@ -23,6 +23,8 @@ ambient_cli(simulate_csv simulate_csv.sh)
 ambient_cli(render_outputs render_outputs.sh)
 # GIF, WebM, MOV, --transparent and --quality, decoded back with ffprobe/ffmpeg
 ambient_cli(video_formats video_formats.sh)
+# a video in frame ranges joined by stream copy (ambient concat)
+ambient_cli(concat concat.sh)
 ambient_cli(compare_images compare_images.sh)
 ambient_cli(sweep_animation sweep_animation.sh)
 ambient_cli(scene_keys_doc scene_keys_doc.sh)
