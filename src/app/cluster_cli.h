@@ -19,6 +19,15 @@ struct ConcatArgs {
 CLI::App* addConcat(CLI::App& app, ConcatArgs& args);
 int runConcat(const ConcatArgs& args);
 
+struct MergeArgs {
+  std::vector<std::string> parts;  // CSV parts of `ambient sweep --shard`
+  std::string csv;                 // the joined table
+  bool partial = false;            // write what there is instead of failing on missing points
+  bool quiet = false;
+};
+CLI::App* addMerge(CLI::App& app, MergeArgs& args);
+int runMerge(const MergeArgs& args);
+
 struct ClusterArgs : SceneArgs {
   std::string what;            // "render"
   int tasks = 0;               // array tasks (frame ranges)

@@ -1,6 +1,7 @@
-// `ambient cluster render SCENE --tasks N --out DIR -o video.mp4 [--submit]`: a Slurm array
-// job whose task K renders the K-th frame range of the scene into DIR/part_K.mp4, and a concat
-// job that runs after every task succeeded (--dependency=afterok) and joins them. Slurm does the
+// `ambient cluster render|sweep SCENE --tasks N --out DIR [-o OUT] [--submit]`: a Slurm array
+// job whose task K renders the K-th frame range of the scene into DIR/part_K.mp4 (render) or
+// runs the K-th shard of its sweep into DIR/part_K.csv (sweep), and a job that runs after every
+// task succeeded (--dependency=afterok) and joins them (concat, merge). Slurm does the
 // scheduling; this writes the two scripts and, with --submit, hands them to sbatch.
 #include <unistd.h>
 
@@ -20,7 +21,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // a word for bash, quoted so that any path or --set value stays one word
-std::string quoted(const std::string& s) {
+std::string shellWord(const std::string& s) {
   std::string q = "'";
   for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return q + "'";
@@ -76,16 +77,29 @@ std::string sbatch(const std::string& args) {
   return out.substr(0, out.find(';'));  // "ID" or "ID;cluster"
 }
 
+// " 'DIR/part_0000EXT' 'DIR/part_0001EXT' …"
+std::string partList(const fs::path& dir, int tasks, const char* ext) {
+  std::string parts;
+  for (int k = 0; k < tasks; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "part_%04d%s", k, ext);
+    parts += " " + shellWord((dir / name).string());
+  }
+  return parts;
+}
+
 }  // namespace
 
 CLI::App* addCluster(CLI::App& app, ClusterArgs& a) {
   auto* c = app.add_subcommand("cluster", "Split a long video over a Slurm cluster: an array job of frame ranges, then one that joins them");
-  c->add_option("what", a.what, "render (a video in frame ranges)")->required()->check(CLI::IsMember({"render"}));
+  c->add_option("what", a.what, "render (a video in frame ranges) or sweep (the [sweep] in shards)")
+      ->required()
+      ->check(CLI::IsMember({"render", "sweep"}));
   c->add_option("scene", a.scene, "Scene file (.toml)")->required();
   c->add_option("--set", a.sets, "Override a scene key, as for render")->take_all()->allow_extra_args(false);
   c->add_option("--tasks", a.tasks, "Array tasks: the frame ranges the video is split into")->required()->check(CLI::Range(1, 10000));
   c->add_option("--out", a.out, "Directory of the job scripts, the parts and the logs")->required();
-  c->add_option("-o,--output", a.output, "The joined video (.mp4)")->required();
+  c->add_option("-o,--output", a.output, "The joined video (.mp4) or table (.csv) (default: DIR/video.mp4, DIR/sweep.csv)");
   c->add_option("--partition", a.partition, "#SBATCH --partition (default: the cluster's)");
   c->add_option("--time", a.time, "#SBATCH --time of each task, e.g. 30:00 (default: the partition's)");
   c->add_option("--cpus-per-task", a.cpus_per_task, "#SBATCH --cpus-per-task (default 2)")->check(CLI::Range(1, 1024));
@@ -94,57 +108,93 @@ CLI::App* addCluster(CLI::App& app, ClusterArgs& a) {
   return c;
 }
 
-int runCluster(const ClusterArgs& a) {
-  if (a.output.size() < 5 || a.output.compare(a.output.size() - 4, 4, ".mp4") != 0)
-    throw UsageError("cluster render joins MP4 parts: -o must end in .mp4 (got '" + a.output + "')");
-  // the scene as the tasks will read it: the frame count decides the ranges
-  const scene::SceneDocument doc(a.scene, scene::SpecUse::Frames);
-  const scene::SceneSpec spec = doc.spec(a.sets);
+namespace {
+
+// what the two scripts run: the array task's command, and the join of the parts
+struct Plan {
+  std::string task_lines;   // bash after the #SBATCH lines of the array script
+  std::string join_line;    // the join script's command
+  std::string output;       // the joined file
+  std::string what_tasks;   // "3 tasks of about 30 of 91 frames"
+};
+
+// render: task K renders frames [K·F/N, (K+1)·F/N) into part_K.mp4; each part simulates from
+// t = 0, so its frames are those of a one-machine render
+Plan renderPlan(const ClusterArgs& a, const scene::SceneSpec& spec, const fs::path& dir, const std::string& run) {
   const int frames = study::Timeline::of(spec).frames;
   if (a.tasks > frames)
     throw UsageError("--tasks " + std::to_string(a.tasks) + ": the video has only " + std::to_string(frames) + " frames");
+  Plan plan;
+  plan.output = absolute(a.output.empty() ? (dir / "video.mp4").string() : a.output);
+  if (plan.output.size() < 5 || plan.output.compare(plan.output.size() - 4, 4, ".mp4") != 0)
+    throw UsageError("cluster render joins MP4 parts: -o must end in .mp4 (got '" + a.output + "')");
+  std::ostringstream t;
+  t << "ranges=(";
+  for (int k = 0; k < a.tasks; ++k)
+    t << (k ? " " : "") << static_cast<long>(frames) * k / a.tasks << ":" << static_cast<long>(frames) * (k + 1) / a.tasks;
+  t << ")\ntask=${SLURM_ARRAY_TASK_ID:?run me with sbatch}\n"
+    << "exec " << run << " --frames \"${ranges[$task]}\" -o \"" << dir.string()
+    << "/part_$(printf %04d \"$task\").mp4\" -q\n";
+  plan.task_lines = t.str();
+  plan.join_line = "concat" + partList(dir, a.tasks, ".mp4") + " -o " + shellWord(plan.output);
+  plan.what_tasks = std::to_string(a.tasks) + " tasks of about " + std::to_string(frames / a.tasks) + " of " +
+                    std::to_string(frames) + " frames";
+  return plan;
+}
 
+// sweep: task K runs shard K+1 of N (sweep_parts.h) into part_K.csv, resuming from part_K.csv.resume when Slurm requeues it
+Plan sweepPlan(const ClusterArgs& a, const scene::SceneSpec& spec, const fs::path& dir, const std::string& run) {
+  if (!spec.sweep.present) throw UsageError(a.scene + " has no [sweep] section");
+  const int points = static_cast<int>(spec.sweep.values.size());
+  if (a.tasks > points)
+    throw UsageError("--tasks " + std::to_string(a.tasks) + ": the sweep has only " + std::to_string(points) + " points");
+  Plan plan;
+  plan.output = absolute(a.output.empty() ? (dir / "sweep.csv").string() : a.output);
+  // the shard is named in the script, not taken from the running array: a task re-run alone
+  // (sbatch --array=K) is still shard K+1 of N
+  plan.task_lines = "task=${SLURM_ARRAY_TASK_ID:?run me with sbatch}\nexec " + run + " --shard \"$((task + 1))/" +
+                    std::to_string(a.tasks) + "\" --csv \"" + dir.string() + "/part_$(printf %04d \"$task\").csv\" -q\n";
+  plan.join_line = "merge" + partList(dir, a.tasks, ".csv") + " --csv " + shellWord(plan.output);
+  plan.what_tasks = std::to_string(a.tasks) + " shards of about " + std::to_string(points / a.tasks) + " of " +
+                    std::to_string(points) + " points";
+  return plan;
+}
+
+}  // namespace
+
+int runCluster(const ClusterArgs& a) {
+  // the scene as the tasks will read it
+  const scene::SceneDocument doc(a.scene, a.what == "render" ? scene::SpecUse::Frames : scene::SpecUse::Data);
+  const scene::SceneSpec spec = doc.spec(a.sets);
   const fs::path dir = absolute(a.out);
   fs::create_directories(dir / "logs");
-  const std::string ambient = quoted(selfPath());
-  std::string sets;
-  for (const std::string& s : a.sets) sets += " --set " + quoted(s);
+  // the command every task runs: this binary, the subcommand, the scene and its overrides,
+  // each quoted (the plan adds the part's options)
+  const std::string binary = shellWord(selfPath());
+  std::string run = binary + " " + a.what + " " + shellWord(absolute(a.scene));
+  for (const std::string& s : a.sets) run += " --set " + shellWord(s);
+  const Plan plan = a.what == "render" ? renderPlan(a, spec, dir, run) : sweepPlan(a, spec, dir, run);
 
-  // task K renders frames [K·F/N, (K+1)·F/N) into part_K.mp4; each part simulates from t = 0,
-  // so its frames are those of a one-machine render
-  std::ostringstream render;
-  render << header(a, "ambient-render", (dir / "logs" / "render_%a.log").string()) << "#SBATCH --array=0-"
-         << a.tasks - 1 << "\n#SBATCH --requeue\nset -euo pipefail\nranges=(";
-  std::string parts;
-  for (int k = 0; k < a.tasks; ++k) {
-    const long first = static_cast<long>(frames) * k / a.tasks, last = static_cast<long>(frames) * (k + 1) / a.tasks;
-    render << (k ? " " : "") << first << ":" << last;
-    char name[32];
-    std::snprintf(name, sizeof name, "part_%04d.mp4", k);
-    parts += " " + quoted((dir / name).string());
-  }
-  render << ")\ntask=${SLURM_ARRAY_TASK_ID:?run me with sbatch}\n"
-         << "exec " << ambient << " render " << quoted(absolute(a.scene)) << sets
-         << " --frames \"${ranges[$task]}\" -o \"" << dir.string() << "/part_$(printf %04d \"$task\").mp4\" -q\n";
-  std::ostringstream concat;
-  concat << header(a, "ambient-concat", (dir / "logs" / "concat.log").string()) << "set -euo pipefail\n"
-         << "exec " << ambient << " concat" << parts << " -o " << quoted(absolute(a.output)) << "\n";
-  writeScript(dir / "render.sbatch", render.str());
-  writeScript(dir / "concat.sbatch", concat.str());
-  note(a.quiet, "wrote " + (dir / "render.sbatch").string() + " (" + std::to_string(a.tasks) + " tasks of about " +
-                    std::to_string(frames / a.tasks) + " of " + std::to_string(frames) + " frames) and " +
-                    (dir / "concat.sbatch").string());
+  const std::string name = a.what == "render" ? "ambient-render" : "ambient-sweep";
+  const std::string join = a.what == "render" ? "ambient-concat" : "ambient-merge";
+  writeScript(dir / "tasks.sbatch", header(a, name, (dir / "logs" / "task_%a.log").string()) + "#SBATCH --array=0-" +
+                                        std::to_string(a.tasks - 1) + "\n#SBATCH --requeue\nset -euo pipefail\n" +
+                                        plan.task_lines);
+  writeScript(dir / "join.sbatch", header(a, join, (dir / "logs" / "join.log").string()) + "set -euo pipefail\nexec " +
+                                       binary + " " + plan.join_line + "\n");
+  note(a.quiet, "wrote " + (dir / "tasks.sbatch").string() + " (" + plan.what_tasks + ") and " +
+                    (dir / "join.sbatch").string());
   if (!a.submit) {
     std::printf("submit with:\n  id=$(sbatch --parsable %s)\n  sbatch --dependency=afterok:$id %s\n",
-                (dir / "render.sbatch").c_str(), (dir / "concat.sbatch").c_str());
+                (dir / "tasks.sbatch").c_str(), (dir / "join.sbatch").c_str());
     return kOk;
   }
-  const std::string render_id = sbatch(quoted((dir / "render.sbatch").string()));
-  const std::string concat_id = sbatch("--dependency=afterok:" + render_id + " " + quoted((dir / "concat.sbatch").string()));
-  std::printf("render: job %s (%d array tasks)\nconcat: job %s (after every task succeeded) -> %s\n"
+  const std::string tasks_id = sbatch(shellWord((dir / "tasks.sbatch").string()));
+  const std::string join_id = sbatch("--dependency=afterok:" + tasks_id + " " + shellWord((dir / "join.sbatch").string()));
+  std::printf("%s: job %s (%d array tasks)\n%s: job %s (after every task succeeded) -> %s\n"
               "follow with: squeue -j %s,%s   logs: %s/logs/\n",
-              render_id.c_str(), a.tasks, concat_id.c_str(), absolute(a.output).c_str(), render_id.c_str(),
-              concat_id.c_str(), dir.c_str());
+              a.what.c_str(), tasks_id.c_str(), a.tasks, a.what == "render" ? "concat" : "merge", join_id.c_str(),
+              plan.output.c_str(), tasks_id.c_str(), join_id.c_str(), dir.c_str());
   return kOk;
 }
 

@@ -43,6 +43,7 @@ int runSimulate(const SimulateArgs& args);
 struct SweepArgs : SceneArgs {
   std::string csv;
   int jobs = 0;                    // 0 = all cores
+  std::string shard;               // "K/N": this shard's points only, as a part (sweep_parts.h)
 };
 int runSweep(const SweepArgs& args);
 

@@ -80,6 +80,9 @@ CLI::App* addSweep(CLI::App& app, SweepArgs& a) {
   addSceneArgs(c, a);
   c->add_option("--csv", a.csv, "Output table")->required();
   c->add_option("-j,--jobs", a.jobs, "Parallel runs (default: all cores)")->check(CLI::NonNegativeNumber);
+  c->add_option("--shard", a.shard,
+                "K/N: run part K of N of the points (every N-th from the K-th) and write them as a part for "
+                "ambient merge; in a Slurm array task the share comes from SLURM_ARRAY_TASK_ID/COUNT");
   return c;
 }
 
@@ -248,6 +251,7 @@ int main(int argc, char** argv) {
   SceneKeysArgs scene_keys;
   SnapshotArgs snapshot;
   ConcatArgs concat;
+  MergeArgs merge;
   ClusterArgs cluster;
   auto* c_render = addRender(app, render);
   auto* c_simulate = addSimulate(app, simulate);
@@ -259,6 +263,7 @@ int main(int argc, char** argv) {
   auto* c_scene_keys = addSceneKeys(app, scene_keys);
   auto* c_snapshot = addSnapshot(app, snapshot);
   auto* c_concat = addConcat(app, concat);
+  auto* c_merge = addMerge(app, merge);
   auto* c_cluster = addCluster(app, cluster);
 
   try {
@@ -284,6 +289,7 @@ int main(int argc, char** argv) {
     if (c_scene_keys->parsed()) return runSceneKeys(scene_keys);
     if (c_snapshot->parsed()) return runSnapshot(snapshot);
     if (c_concat->parsed()) return runConcat(concat);
+    if (c_merge->parsed()) return runMerge(merge);
     if (c_cluster->parsed()) return runCluster(cluster);
   } catch (const sim::Stopped& e) {
     const char* name = e.signal() == SIGINT ? "SIGINT" : e.signal() == SIGTERM ? "SIGTERM" : "a signal";

@@ -15,10 +15,11 @@ std::string formatNumber(double x) {
   return buf;
 }
 
-CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& header)
+CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& header, const std::string& preamble)
     : columns_(header.size()) {
   if (path == "-") {
     file_ = stdout;
+    std::fputs(preamble.c_str(), file_);
     rowText(header);
     return;
   }
@@ -26,6 +27,7 @@ CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& he
   temp_ = std::make_unique<image::TempFile>(path);
   file_ = std::fopen(temp_->path().c_str(), "w");
   if (!file_) throw OutputError("cannot write " + path + ": " + std::strerror(errno));
+  std::fputs(preamble.c_str(), file_);
   rowText(header);
 }
 

@@ -14,7 +14,8 @@ class CsvWriter {
  public:
   // Opens a temporary file beside `path` and writes the header row; path "-" is standard
   // output, written directly. Throws OutputError if the directory is not writable.
-  CsvWriter(const std::string& path, const std::vector<std::string>& header);
+  // `preamble`: lines written before the header (each ending in a newline), e.g. a comment
+  CsvWriter(const std::string& path, const std::vector<std::string>& header, const std::string& preamble = "");
   ~CsvWriter();
   void row(const std::vector<double>& values);   // %.10g each
   void rowText(const std::vector<std::string>& cells);

@@ -11,3 +11,4 @@ function(ambient_cluster_test name script)
 endfunction()
 
 ambient_cluster_test(render cluster_render.sh)
+ambient_cluster_test(sweep cluster_sweep.sh)

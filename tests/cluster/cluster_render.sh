@@ -4,6 +4,7 @@
 # plays, and every frame matches it to PSNR >= 40 dB. Also: the scripts alone (no --submit),
 # and --submit without sbatch. Run as: bash cluster_render.sh AMBIENT SOURCE_DIR WORK_DIR
 source "$(dirname "$0")/../cli/lib.sh"
+source "$(dirname "$0")/lib.sh"
 need ffprobe
 need ffmpeg
 [ "$(id -u)" -eq 0 ] || { echo "skipped: the local Slurm daemons run as root"; exit 77; }
@@ -15,31 +16,21 @@ opts=(--set render.width=320 --set render.height=180 --set render.duration=3)   
 
 # the scripts alone: an array of three ranges covering 0..91, and the join after it
 run scripts 0 "$AMBIENT" cluster render "$SCENE" --tasks 3 --out plan -o plan.mp4 "${opts[@]}"
-contains scripts plan/render.sbatch "#SBATCH --array=0-2"
-contains scripts plan/render.sbatch "ranges=(0:30 30:60 60:91)"
-contains scripts plan/concat.sbatch "concat"
+contains scripts plan/tasks.sbatch "#SBATCH --array=0-2"
+contains scripts plan/tasks.sbatch "ranges=(0:30 30:60 60:91)"
+contains scripts plan/join.sbatch "concat"
 contains scripts scripts.out "--dependency=afterok"
 run no-sbatch 2 env PATH=/nonexistent "$AMBIENT" cluster render "$SCENE" --tasks 2 --out nosb -o nosb.mp4 --submit "${opts[@]}"
 contains no-sbatch no-sbatch.err "sbatch is not installed"
 run too-many-tasks 2 "$AMBIENT" cluster render "$SCENE" --tasks 500 --out many -o many.mp4 "${opts[@]}"
 
 # the cluster: started now, stopped by pid whatever happens
-slurm_dir=$WORK/slurm
-trap '"$SRC/scripts/slurm-local" stop "$slurm_dir"' EXIT
-if ! "$SRC/scripts/slurm-local" start "$slurm_dir" > slurm.env 2> slurm.err; then
-  fail "the local Slurm cluster did not start: $(cat slurm.err)"
-  finish
-fi
-source slurm.env
+start_cluster
 
 run submit 0 "$AMBIENT" cluster render "$SCENE" --tasks 3 --out job -o joined.mp4 --submit "${opts[@]}"
-ids=$(sed -n 's/.*follow with: squeue -j \([0-9,]*\).*/\1/p' submit.out)
+ids=$(submitted_ids submit.out)
 [ -n "$ids" ] && pass "submitted jobs $ids" || fail "no job ids in: $(cat submit.out)"
-# both jobs leave the queue within two minutes
-for _ in $(seq 240); do
-  [ -z "$(squeue -h -j "$ids" 2>/dev/null)" ] && break
-  sleep 0.5
-done
+wait_for "$ids"
 [ -z "$(squeue -h -j "$ids" 2>/dev/null)" ] && pass "jobs finished" || fail "jobs still queued: $(squeue -j "$ids")"
 [ -f joined.mp4 ] || fail "no joined.mp4; logs: $(tail -n 5 job/logs/*.log)"
 
