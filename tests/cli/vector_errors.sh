@@ -16,7 +16,7 @@ run frames 2 "$AMBIENT" render "$FIG" -o out/frames.svg --frames 0:2
 contains frames frames.err "--frames does not apply to a .pdf or .svg figure (use a .png or .mp4)"
 absent frames out/frames.svg
 run unknown 2 "$AMBIENT" render "$FIG" -o out/fig.eps
-contains unknown unknown.err "use a .mp4 video, a .png still, a .pdf or .svg figure, or a directory ending in '/'"
+contains unknown unknown.err "a .png still, a .pdf or .svg figure, or a directory ending in '/'"
 no_temps all .
 [ -d out ] && no_temps out out
 finish
