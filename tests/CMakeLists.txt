@@ -27,6 +27,12 @@ ambient_test_folder(video video ambient_bench ambient_output ambient_image PkgCo
 include(golden/golden.cmake)
 include(cli/cli.cmake)
 ambient_test_folder(viewer viewer ambient_viewer)
+# the session's core alone (no ImGui, no GL): its tests link it and nothing of the view, and
+# its sources are checked for ImGui and GL includes
+ambient_test_folder(session_core viewer ambient_session_core)
+add_test(NAME session_core_has_no_gl COMMAND ${CMAKE_COMMAND} "-DSOURCES=${AMBIENT_SESSION_CORE_SOURCES}"
+         -DSRC=${PROJECT_SOURCE_DIR}/src -P ${CMAKE_CURRENT_SOURCE_DIR}/session_core/no_gl.cmake)
+set_tests_properties(session_core_has_no_gl PROPERTIES LABELS "unit;viewer")
 # `ambient serve`: its pieces without a network, then the server in chromium and under abuse
 ambient_test_folder(web serve ambient_web ambient_output PkgConfig::LIBAV)
 include(browser/browser.cmake)

@@ -9,7 +9,7 @@
 #include "app/errors.h"
 #include "app/signals.h"
 #include "bench/soak_bench.h"
-#include "viewer/session_bench.h"
+#include "bench/view/session_bench.h"
 #include "web/serve_bench.h"
 
 namespace ambient::app {
@@ -27,7 +27,7 @@ std::string defaultScenePath() {
 
 namespace {
 
-// the interactive session at 1280x720 with every panel open (viewer/session_bench.h), on the
+// the interactive session at 1280x720 with every panel open (bench/view/session_bench.h), on the
 // default scene and on fig5_4 beside it
 void benchView() {
   const std::filesystem::path scenes = std::filesystem::path(defaultScenePath()).parent_path();

@@ -8,7 +8,16 @@
 namespace ambient::viewer {
 namespace {
 
-void combo(Session& session, const char* label, const std::string& key, const std::string& current,
+// what the View panel works on: the core it sends edits to, the view it lays out in
+struct ViewPanel {
+  SessionCore& core;
+  ViewState& view;
+  const scene::SceneSpec& spec() const { return core.spec(); }
+  void fit() { core.fit(); }
+  void edit(const std::string& key, const std::string& value) { core.edit(key, value); }
+};
+
+void combo(ViewPanel& session, const char* label, const std::string& key, const std::string& current,
            const std::vector<std::string>& options) {
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8);
   if (ImGui::BeginCombo(label, current.c_str())) {
@@ -16,14 +25,14 @@ void combo(Session& session, const char* label, const std::string& key, const st
       if (ImGui::Selectable(o.c_str(), o == current)) session.edit(key, "\"" + o + "\"");
     ImGui::EndCombo();
   }
-  noteItem(session, key);
+  noteItem(session.view, key);
 }
 
 bool has(const std::vector<std::string>& names, const char* name) {
   return std::find(names.begin(), names.end(), name) != names.end();
 }
 
-void layers(Session& session, const scene::ViewSpec& v, const std::vector<std::string>& all) {
+void layers(ViewPanel& session, const scene::ViewSpec& v, const std::vector<std::string>& all) {
   // not listed: the system's defaults, every layer but ghosts (on with view.ghosts > 0),
   // streamlines (view.streamlines) and the colour bar (view.arrow_speed_color), as the views say
   std::vector<std::string> on;
@@ -42,7 +51,7 @@ void layers(Session& session, const scene::ViewSpec& v, const std::vector<std::s
       if (shown) on.push_back(name);
       else on.erase(std::remove(on.begin(), on.end(), name), on.end());
     }
-    noteItem(session, "view.layers." + name);
+    noteItem(session.view, "view.layers." + name);
   }
   if (!changed) return;
   std::string list = "[";
@@ -50,32 +59,33 @@ void layers(Session& session, const scene::ViewSpec& v, const std::vector<std::s
   session.edit("view.layers", list + "]");
 }
 
-void drag(Session& session, const char* label, const std::string& key, double value, double lo, double hi) {
+void drag(ViewPanel& session, const char* label, const std::string& key, double value, double lo, double hi) {
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8);
   double v = value;
   if (ImGui::DragScalar(label, ImGuiDataType_Double, &v, 0.05f, &lo, &hi, "%.3g") && v != value)
     session.edit(key, formatNumber(v));
-  noteItem(session, key);
+  noteItem(session.view, key);
 }
 
-void integer(Session& session, const char* label, const std::string& key, int value, int lo, int hi) {
+void integer(ViewPanel& session, const char* label, const std::string& key, int value, int lo, int hi) {
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8);
   int v = value;
   if (ImGui::DragInt(label, &v, 0.2f, lo, hi) && v != value) session.edit(key, std::to_string(v));
-  noteItem(session, key);
+  noteItem(session.view, key);
 }
 
-void toggle(Session& session, const char* label, const std::string& key, bool value) {
+void toggle(ViewPanel& session, const char* label, const std::string& key, bool value) {
   bool v = value;
   if (ImGui::Checkbox(label, &v)) session.edit(key, v ? "true" : "false");
-  noteItem(session, key);
+  noteItem(session.view, key);
 }
 
 }  // namespace
 
-void drawViewPanel(Session& session) {
+void drawViewPanel(SessionCore& core, ViewState& view) {
+  ViewPanel session{core, view};
   const float s = ImGui::GetFontSize() / 15;
-  placeWindow(session, 10 * s, 10 * s, 300 * s, 300 * s);
+  placeWindow(session.view, 10 * s, 10 * s, 300 * s, 300 * s);
   if (ImGui::Begin("View")) {
     const scene::ViewSpec& v = session.spec().view;
     // what the system draws decides which options apply (scene/system_sections.h)

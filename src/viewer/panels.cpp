@@ -34,21 +34,21 @@ constexpr Control kControls[] = {
 
 }  // namespace
 
-void placeWindow(const Session& session, float x, float y, float w, float h) {
+void placeWindow(const ViewState& view, float x, float y, float w, float h) {
   const ImVec2 d = ImGui::GetIO().DisplaySize;
-  const ImGuiCond when = session.relayout() ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
+  const ImGuiCond when = view.relayout ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
   ImGui::SetNextWindowPos(ImVec2(x < 0 ? d.x + x - w : x, y < 0 ? d.y + y - h : y), when);
   ImGui::SetNextWindowSize(ImVec2(w, h), when);
 }
 
-void noteItem(Session& session, const std::string& key) {
+void noteItem(ViewState& view, const std::string& key) {
   const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
-  session.noteWidget(key, {a.x, a.y, b.x - a.x, b.y - a.y});
+  view.widgets[key] = {a.x, a.y, b.x - a.x, b.y - a.y};
 }
 
-void noteWindow(Session& session, const std::string& key) {
+void noteWindow(ViewState& view, const std::string& key) {
   const ImVec2 p = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
-  session.noteWidget(key, {p.x, p.y, size.x, size.y});
+  view.widgets[key] = {p.x, p.y, size.x, size.y};
 }
 
 namespace {
@@ -63,8 +63,8 @@ std::string controlsHelp(bool esc_quits) {
   return s.str();
 }
 
-void drawHelpPanel(Session& session) {
-  PanelsShown& shown = session.panels();
+void drawHelpPanel(SessionCore& core, ViewState& view) {
+  PanelsShown& shown = view.panels;
   if (!shown.help) return;
   const ImVec2 d = ImGui::GetIO().DisplaySize;
   ImGui::SetNextWindowPos(ImVec2(d.x * 0.5f, d.y * 0.4f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
@@ -72,7 +72,7 @@ void drawHelpPanel(Session& session) {
   if (ImGui::Begin("Help", &shown.help, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_AlwaysAutoResize)) {
     if (ImGui::BeginTable("keys", 2)) {
       for (const Control& c : kControls) {
-        if (!listed(c, session.escQuits())) continue;
+        if (!listed(c, view.esc_quits)) continue;
         ImGui::TableNextColumn();
         ImGui::TextUnformatted(c.keys);
         ImGui::TableNextColumn();
@@ -84,15 +84,15 @@ void drawHelpPanel(Session& session) {
   ImGui::End();
 }
 
-void drawPanels(Session& session) {
-  const PanelsShown& shown = session.panels();
-  if (shown.playback) drawPlaybackPanel(session);
-  if (shown.scene) drawScenePanel(session);
-  if (shown.view) drawViewPanel(session);
-  if (shown.diagnostics) drawDiagnosticsPanel(session);
-  if (shown.sweep) drawSweepPanel(session);
-  drawPerturbPanel(session);
-  drawHelpPanel(session);
+void drawPanels(SessionCore& core, ViewState& view) {
+  const PanelsShown& shown = view.panels;
+  if (shown.playback) drawPlaybackPanel(core, view);
+  if (shown.scene) drawScenePanel(core, view);
+  if (shown.view) drawViewPanel(core, view);
+  if (shown.diagnostics) drawDiagnosticsPanel(core, view);
+  if (shown.sweep) drawSweepPanel(core, view);
+  drawPerturbPanel(core, view);
+  drawHelpPanel(core, view);
 }
 
 }  // namespace ambient::viewer

@@ -1,11 +1,12 @@
 #pragma once
-// Session: one interactive view of a scene, with no window-system code. It owns the edited
-// scene, a simulation thread that runs ahead of the playhead, the history of samples (so
-// seeking back is instant), the camera, the Dear ImGui panels and an off-screen renderer.
+// Session: one interactive view of a scene, with no window-system code: a SessionCore (the
+// scene, its edits, the simulation thread, the history, playback, camera, sweep, perturbations;
+// no ImGui, no GL, session_core.h) and its view (the Dear ImGui panels, which send the core
+// commands, and an off-screen renderer drawing the core's frames with the panels over them).
 // A front-end only moves events in (handle) and images out (render); call every method from
-// one thread (the one that renders: it owns the OSMesa context).
+// one thread (the one that renders: it owns the OSMesa context). The methods below the
+// front-end's are the core's and the view's, for scripts and tests.
 #include <array>
-#include <filesystem>
 #include <map>
 #include <memory>
 #include <optional>
@@ -13,18 +14,9 @@
 #include <vector>
 
 #include "image/image.h"
-#include "scene/load_scene.h"
-#include "study/perturb.h"
-#include "viewer/camera_control.h"
-#include "viewer/edits.h"
-#include "viewer/history.h"
-#include "viewer/input.h"
-#include "viewer/perturb.h"
-#include "viewer/playback.h"
-#include "viewer/refusals.h"
-#include "viewer/sim_worker.h"
-#include "viewer/sweep_curve.h"
+#include "viewer/session_core.h"
 #include "viewer/video_export.h"
+#include "viewer/view_state.h"
 
 namespace ambient::render {
 class OffscreenRenderer;
@@ -36,23 +28,6 @@ class UiLayer;
 namespace ambient::viewer {
 
 class UiContext;
-
-struct SessionOptions {
-  std::string scene;               // path of the .toml file
-  std::vector<std::string> sets;   // --set key=value
-  int width = 1280, height = 720;  // px of the image render() gives
-  float ui_scale = 1;              // panels and fonts
-  bool playing = true;             // start playing
-  double at = 0;                   // s, the playhead at the start
-  std::string export_dir;          // where Save PNG / Save as scene / Render MP4 write ("" = cwd)
-  bool esc_quits = true;           // Esc asks the front-end to close (a window; a served page has no such key)
-};
-
-// which panels are open
-struct PanelsShown {
-  bool all = true;  // Tab hides every panel
-  bool playback = true, scene = true, view = true, diagnostics = true, sweep = true, help = false;
-};
 
 class Session {
  public:
@@ -69,100 +44,108 @@ class Session {
   // The picture at the playhead with the panels over it, at the size of the last Resize.
   // Valid until the next call. Throws render::RenderError.
   const image::Image& render();
-  bool quitRequested() const { return quit_; }
-  bool escQuits() const { return esc_quits_; }
+  bool quitRequested() const { return core_.quitRequested(); }
+  bool escQuits() const { return core_.escQuits(); }
   // Whether render() would show anything new (input, playing, simulation or export progress);
   // a front-end may skip idle frames.
   bool needsRender() const;
   // Reloads the scene file if it changed on disk (tick() checks twice a second, playing or
   // paused). The edits and the camera stay; a file that does not load leaves the last good
   // scene (reloadError says why, and the Playback panel shows it at once).
-  bool reloadIfChanged();
-  const std::string& reloadError() const { return reload_error_; }
+  bool reloadIfChanged() { return core_.reloadIfChanged(); }
+  const std::string& reloadError() const { return core_.reloadError(); }
   int width() const { return width_; }
   int height() const { return height_; }
+  SessionCore& core() { return core_; }
+  const SessionCore& core() const { return core_; }
 
   // --- what the panels and keys do (scripts and tests call these too)
-  Playback& playback() { return *playback_; }
-  const Playback& playback() const { return *playback_; }
+  Playback& playback() { return core_.playback(); }
+  const Playback& playback() const { return core_.playback(); }
   // Applies `key` = `value` (TOML text, as --set takes it) if the scene's validator accepts it;
   // an edit of the simulation starts it again from t = 0, or with resimulateFromPlayhead() on,
   // continues from the state at the playhead (a branch, see below). Returns the validator's
   // message when it refuses, or that of any other exception on the way (the scene and the
   // edits are then as they were), nothing when accepted. Never throws for a bad key or value.
-  std::optional<std::string> edit(const std::string& key, const std::string& value);
-  std::optional<std::string> unedit(const std::string& key);
+  std::optional<std::string> edit(const std::string& key, const std::string& value) { return core_.edit(key, value); }
+  std::optional<std::string> unedit(const std::string& key) { return core_.unedit(key); }
   // the refusal of each key's last edit, for the most recently refused Refusals::kMaxKeys keys
-  const std::map<std::string, std::string>& refusals() const { return refusals_.byKey(); }
-  const scene::SceneSpec& spec() const { return spec_; }
+  const std::map<std::string, std::string>& refusals() const { return core_.refusals(); }
+  const scene::SceneSpec& spec() const { return core_.spec(); }
   // Re-simulate from the playhead (default off: from t = 0). On, an edit of a parameter keeps
   // the history up to the sample at the playhead and continues from its state with the new
   // parameters (the runs before stay as they were up to their own branch times). An edit of
   // the initial state or of the sample grid (t_end, fps, duration), a playhead at t = 0, or a
   // system that cannot continue (status().branch_refused) simulates from t = 0 instead.
-  bool resimulateFromPlayhead() const { return from_playhead_; }
-  void setResimulateFromPlayhead(bool on) { from_playhead_ = on; }
+  bool resimulateFromPlayhead() const { return core_.resimulateFromPlayhead(); }
+  void setResimulateFromPlayhead(bool on) { core_.setResimulateFromPlayhead(on); }
   // the parameters of the current run and the samples after which each applies
-  const std::vector<RunSegment>& segments() const { return segments_; }
-  const Edits& edits() const { return edits_; }
-  const History& history() const { return history_; }
-  long generation() const { return generation_; }
-  HistoryStatus status() const { return history_.status(); }
+  const std::vector<RunSegment>& segments() const { return core_.segments(); }
+  const Edits& edits() const { return core_.edits(); }
+  const RunHistory& history() const { return core_.history(); }
+  long generation() const { return core_.generation(); }
+  HistoryStatus status() const { return core_.status(); }
   // Waits (at most timeout_s) for the current run to reach t_end / for the sample at the playhead.
-  bool waitForSimulation(double timeout_s) const;
-  bool waitForPlayhead(double timeout_s) const;
-  // the last history sample the picture showed, and its generation (-1 before any)
-  long shownSample() const { return shown_sample_; }
-  long shownGeneration() const { return shown_generation_; }
+  bool waitForSimulation(double timeout_s) const { return core_.waitForSimulation(timeout_s); }
+  bool waitForPlayhead(double timeout_s) const { return core_.waitForPlayhead(timeout_s); }
+  // the last history sample the picture showed (on the sample grid), and its generation (-1 before any)
+  long shownSample() const { return core_.shownSample(); }
+  long shownGeneration() const { return core_.shownGeneration(); }
 
   // camera: the region of the main panel the last frame showed; pan/zoom make it a fixed camera
-  void pan(float dx_px, float dy_px);
-  void zoom(float x_px, float y_px, double factor);
-  void fit();
-  std::optional<CameraView> camera() const;
+  void pan(float dx_px, float dy_px) { core_.pan(dx_px, dy_px); }
+  void zoom(float x_px, float y_px, double factor) { core_.zoom(x_px, y_px, factor); }
+  void fit() { core_.fit(); }
+  std::optional<CameraView> camera() const { return core_.camera(); }
 
   // --- sweep (scenes with a [sweep]): the response curve, computed on its own thread
-  bool hasSweep() const { return sweep_ != nullptr; }
-  SweepCurve* sweep() { return sweep_.get(); }
+  bool hasSweep() const { return core_.hasSweep(); }
+  SweepCurve* sweep() { return core_.sweep(); }
   // Starts the curve again (after a cancel; an edit that changes it restarts it by itself).
-  void restartSweep();
+  void restartSweep() { core_.restartSweep(); }
   // the swept parameter's value in the current scene, if the Scene panel knows it
-  std::optional<double> sweptValue() const;
+  std::optional<double> sweptValue() const { return core_.sweptValue(); }
   // Loads sweep value i (sets the parameter to it; the session simulates that run).
-  std::optional<std::string> loadSweepValue(size_t i);
+  std::optional<std::string> loadSweepValue(size_t i) { return core_.loadSweepValue(i); }
   // the sweep value nearest to (x, y) px on the last drawn curve (within `radius_px`)
-  std::optional<size_t> sweepValueAt(float x, float y, float radius_px) const;
-  void setSweepPlotRect(const std::array<float, 4>& window, const std::array<float, 4>& plot);
+  std::optional<size_t> sweepValueAt(float x, float y, float radius_px) const { return view_.sweepValueAt(x, y, radius_px); }
+  void setSweepPlotRect(const std::array<float, 4>& window, const std::array<float, 4>& plot) {
+    view_.sweep_window = window;
+    view_.sweep_rect = plot;
+  }
   // px of each computed value's point on the last drawn curve, in sweep order
-  const std::vector<std::array<float, 2>>& sweepPointsPx() const { return sweep_points_px_; }
+  const std::vector<std::array<float, 2>>& sweepPointsPx() const { return view_.sweep_points_px; }
 
-  PanelsShown& panels() { return panels_; }
-  int plotColumn() const { return plot_column_; }
-  void setPlotColumn(int c) { plot_column_ = c; }
-  const std::vector<std::string>& columns() const { return columns_; }
+  PanelsShown& panels() { return view_.panels; }
+  int plotColumn() const { return core_.plotColumn(); }
+  void setPlotColumn(int c) { core_.setPlotColumn(c); }
+  const std::vector<std::string>& columns() const { return core_.columns(); }
   // the rectangle (x, y, w, h px) a widget took in the last frame, by its key (tests aim at it)
   std::optional<std::array<float, 4>> widget(const std::string& key) const;
-  void noteWidget(const std::string& key, const std::array<float, 4>& rect) { widgets_[key] = rect; }
-  void setPlotRect(const std::array<float, 4>& window, const std::array<float, 4>& plot);
+  void noteWidget(const std::string& key, const std::array<float, 4>& rect) { view_.widgets[key] = rect; }
+  void setPlotRect(const std::array<float, 4>& window, const std::array<float, 4>& plot) {
+    view_.plot_window = window;
+    view_.plot_rect = plot;
+  }
   double lastRenderMs() const { return render_ms_; }
   // whether this frame lays the panels out again (the first frame, and the first after a resize)
-  bool relayout() const { return relayout_; }
+  bool relayout() const { return view_.relayout; }
 
   // --- perturbations, recorded as the scene's [[event]]s (perturb.h, session_perturb.cpp)
-  PerturbSettings& perturbSettings() { return perturb_; }
+  PerturbSettings& perturbSettings() { return core_.perturbSettings(); }
   // Records one event (an inline table, study/perturb.h) and simulates again from t = 0;
   // the validator's message when the scene refuses it (nothing recorded then).
-  std::optional<std::string> recordEvent(const std::string& table);
-  std::optional<std::string> recordEvents(const std::vector<std::string>& tables);
-  std::vector<std::string> recordedEvents() const { return edits_.appended("event"); }
-  void clearEvents();
+  std::optional<std::string> recordEvent(const std::string& table) { return core_.recordEvent(table); }
+  std::optional<std::string> recordEvents(const std::vector<std::string>& tables) { return core_.recordEvents(tables); }
+  std::vector<std::string> recordedEvents() const { return core_.recordedEvents(); }
+  void clearEvents() { core_.clearEvents(); }
   // E: an ejection at the playhead with the settings' (Γ, α), if the scene takes ejections
-  std::optional<std::string> fireEjection();
-  const std::optional<PerturbDrag>& drag() const { return drag_; }
+  std::optional<std::string> fireEjection() { return core_.fireEjection(); }
+  const std::optional<PerturbDrag>& drag() const { return core_.drag(); }
   // where a point of the view frame is in the last picture, px (tests aim at bodies with it)
-  std::optional<std::array<float, 2>> pixelOf(double x, double y) const;
+  std::optional<std::array<float, 2>> pixelOf(double x, double y) const { return core_.pixelOf(x, y); }
   // what a pointer can grab in the sample on screen (study::grabTargets)
-  std::vector<study::GrabTarget> grabTargets() const;
+  std::vector<study::GrabTarget> grabTargets() const { return core_.grabTargets(); }
 
   // --- export
   // The picture alone at the scene's [render] size at the playhead: the pixels `ambient render
@@ -171,86 +154,44 @@ class Session {
   void savePng(const std::string& path);
   // A scene file holding the edits, the camera and the playhead as [render] at (TOML: the
   // scene's own keys plus these), so `ambient render saved.toml -o x.png` draws sceneFrame().
-  void saveScene(const std::string& path) const;
-  std::string sceneText() const;
+  void saveScene(const std::string& path) const { core_.saveScene(path); }
+  std::string sceneText() const { return core_.sceneText(); }
   VideoExport& video() { return video_; }
   void startVideo(const std::string& path);
-  std::string message() const { return message_; }       // the last export's result
+  std::string message() const { return core_.message(); }  // the last export's result
   // the Playback panel's file name field (without extension), NUL-terminated
-  std::array<char, 256>& exportStem() { return export_stem_; }
-  void setMessage(const std::string& m) { message_ = m; }
+  std::array<char, 256>& exportStem() { return core_.exportStem(); }
+  void setMessage(const std::string& m) { core_.setMessage(m); }
   // The export file for the stem field and `extension` (".png"): in the export directory, the
   // stem reduced to its last path component without leading dots ("../x" -> "x"), so an
   // export never leaves that directory.
-  std::string exportPath(const std::string& extension) const;
-  const std::map<std::string, std::array<float, 4>>& widgets() const { return widgets_; }
+  std::string exportPath(const std::string& extension) const { return core_.exportPath(extension); }
+  const std::map<std::string, std::array<float, 4>>& widgets() const { return view_.widgets; }
 
  private:
-  // restart: simulate again; branch: an edit of `key` that may continue from the playhead
-  void applySpec(scene::SceneSpec spec, bool restart_simulation, const std::string& edited_key = "");
-  // The scene with the edits `next` (after an edit of `key`), if it loads and the session takes
-  // it; else the message of the exception, and the scene and the edits stay as they were.
-  std::optional<std::string> applyEdits(Edits next, const std::string& key, bool restart_simulation);
-  // Makes `doc` with `edits` (giving `spec`) the session's scene; an exception on the way puts
-  // the scene before back and passes on.
-  void commit(std::shared_ptr<const scene::SceneDocument> doc, Edits edits, scene::SceneSpec spec,
-              const std::string& key, bool restart_simulation);
-  bool branchSimulation(const std::string& edited_key, const Timeline& before);
-  void updateSweep();
-  void addSweepPlot(viz::Frame& frame);
   void shortcut(Key key);
-  void mouseOnScene(const InputEvent& event);
-  std::optional<std::array<double, 2>> viewPoint(float x_px, float y_px) const;
-  std::optional<study::RunSample> shownSampleData() const;
-  bool perturbPress();     // true: a perturbation took the press (else it pans)
-  void perturbRelease();
-  void perturbTick();      // records the drag's spring force over the time just played
-  void addPerturbation(viz::Frame& frame) const;  // the drag's spring, drawn
   void ensureRenderer();
   void releaseTarget();
-  viz::Frame pictureFrame(Picture& picture, long& shown);
-  void addPlot(viz::Frame& frame);
-  void setCamera(const CameraView& c);
-  std::optional<CameraView> currentCamera() const;
+  void carryOutExports();  // the PNG and MP4 exports the panels asked the core for
+  viz::Frame sceneAndOverlays();
 
-  std::shared_ptr<const scene::SceneDocument> doc_;  // shared with the sweep thread
-  std::string scene_path_;
-  Edits edits_;
-  scene::SceneSpec spec_;
-  long generation_ = 0;
-  History history_;
-  std::unique_ptr<SimWorker> worker_;
-  std::vector<RunSegment> segments_;
-  bool from_playhead_ = false;
-  std::unique_ptr<SweepCurve> sweep_;
-  std::optional<std::array<float, 4>> sweep_window_, sweep_rect_;
-  // the last drawn curve: its points' px (per sweep value, NaN if not drawn)
-  std::vector<std::array<float, 2>> sweep_points_px_;
-  std::unique_ptr<Playback> playback_;
+  SessionCore core_;
+  ViewState view_;
   std::unique_ptr<UiContext> ui_;
   // the picture and the panels: an OSMesa target of width_ × height_, the renderer drawing the
   // scene into it and the panels' ImGui backend, all in the target's context
   std::unique_ptr<render::OffscreenTarget> target_;
   std::unique_ptr<render::Renderer> renderer_;
   std::unique_ptr<render::UiLayer> ui_layer_;
-  std::unique_ptr<Picture> picture_;            // at width_ × height_
   std::unique_ptr<render::OffscreenRenderer> still_renderer_;  // at the scene's render size
-  std::unique_ptr<Picture> still_picture_;
+  long still_spec_ = -1;  // the core's specVersion it was made for
   VideoExport video_;
 
   int width_, height_;
-  float ui_scale_;
   float renderer_scale_ = 0;
   double pending_wall_s_ = 0;     // wall time since the last render (ImGui's DeltaTime)
   viz::Frame last_frame_;         // the last picture (kept while a new run has no sample yet)
-  long shown_sample_ = -1, shown_generation_ = -1;
   image::Image image_;
-  PanelsShown panels_;
-  Refusals refusals_;
-  std::map<std::string, std::array<float, 4>> widgets_;
-  std::vector<std::string> columns_;
-  int plot_column_ = 0;
-  std::optional<std::array<float, 4>> plot_window_, plot_rect_;
   // what the last frame showed, for needsRender
   struct RenderStamp {
     long events = -1, reloads = -1, generation = -1, samples = -1;
@@ -263,23 +204,8 @@ class Session {
   RenderStamp stampNow() const;
   RenderStamp stamp_;
   long events_ = 0;
-  long reloads_ = 0;  // changes of the scene file seen, loaded or not
   int settle_ = 0;
-  std::filesystem::file_time_type file_time_{};
-  double since_file_check_ = 0;  // s of wall time
-  std::string reload_error_;
-  bool dragging_scene_ = false;
-  PerturbSettings perturb_;
-  std::optional<PerturbDrag> drag_;
-  std::optional<std::array<float, 2>> fluid_press_;  // px of a press that may drop a point circulation
-  bool relayout_ = true;
-  float mouse_x_ = 0, mouse_y_ = 0;
-  bool quit_ = false;
   double render_ms_ = 0;
-  std::string message_;
-  std::array<char, 256> export_stem_{"ambient_view"};
-  std::string export_dir_;
-  bool esc_quits_ = true;  // SessionOptions::esc_quits
 };
 
 }  // namespace ambient::viewer

@@ -1,7 +1,8 @@
-// The session's perturbations (perturb.h): drags, clicks and E recorded as [[event]]s.
+// The session core's perturbations (perturb.h): drags, clicks and E recorded as [[event]]s.
 #include <cmath>
 
-#include "viewer/session.h"
+#include "viewer/parameters.h"
+#include "viewer/session_core.h"
 
 namespace ambient::viewer {
 namespace {
@@ -18,39 +19,39 @@ std::string springForce(const PerturbDrag& d, double k, double t, double dt, dou
 
 }  // namespace
 
-std::optional<std::array<double, 2>> Session::viewPoint(float x, float y) const {
+std::optional<std::array<double, 2>> SessionCore::viewPoint(float x, float y) const {
   // the picture's panel maps its viewport (px, y down) onto its world rect (y up)
-  if (last_frame_.panels.empty()) return std::nullopt;
-  const viz::Panel& p = last_frame_.panels.front();
+  if (!shown_panel_) return std::nullopt;
+  const viz::Panel& p = *shown_panel_;
   if (p.viewport.w <= 0 || p.viewport.h <= 0) return std::nullopt;
   return std::array<double, 2>{p.world.xmin + (x - p.viewport.x) / p.viewport.w * (p.world.xmax - p.world.xmin),
                                p.world.ymax - (y - p.viewport.y) / p.viewport.h * (p.world.ymax - p.world.ymin)};
 }
 
-std::optional<std::array<float, 2>> Session::pixelOf(double x, double y) const {
-  if (last_frame_.panels.empty()) return std::nullopt;
-  const viz::Panel& p = last_frame_.panels.front();
+std::optional<std::array<float, 2>> SessionCore::pixelOf(double x, double y) const {
+  if (!shown_panel_) return std::nullopt;
+  const viz::Panel& p = *shown_panel_;
   return std::array<float, 2>{float(p.viewport.x + (x - p.world.xmin) / (p.world.xmax - p.world.xmin) * p.viewport.w),
                               float(p.viewport.y + (p.world.ymax - y) / (p.world.ymax - p.world.ymin) * p.viewport.h)};
 }
 
-std::optional<study::RunSample> Session::shownSampleData() const {
+std::optional<study::RunSample> SessionCore::shownSampleData() const {
   std::optional<study::RunSample> out;
   history_.read([&](const HistoryData& h) {
-    if (h.status.generation == shown_generation_ && shown_sample_ >= 0 && shown_sample_ < long(h.samples.size()))
-      out = h.samples[shown_sample_];
+    const long i = shown_sample_ - h.status.dropped;  // the samples before `dropped` are gone
+    if (h.status.generation == shown_generation_ && i >= 0 && i < long(h.samples.size())) out = h.samples[i];
   });
   return out;
 }
 
-std::vector<study::GrabTarget> Session::grabTargets() const {
+std::vector<study::GrabTarget> SessionCore::grabTargets() const {
   const auto s = shownSampleData();
   return s ? study::grabTargets(spec_, *s) : std::vector<study::GrabTarget>{};
 }
 
-std::optional<std::string> Session::recordEvent(const std::string& table) { return recordEvents({table}); }
+std::optional<std::string> SessionCore::recordEvent(const std::string& table) { return recordEvents({table}); }
 
-std::optional<std::string> Session::recordEvents(const std::vector<std::string>& tables) {
+std::optional<std::string> SessionCore::recordEvents(const std::vector<std::string>& tables) {
   // the validator decides, as for an edit; then the run starts again with the events in it
   Edits next = edits_;
   for (const std::string& t : tables) next.append("event", t);
@@ -59,7 +60,7 @@ std::optional<std::string> Session::recordEvents(const std::vector<std::string>&
   return refused;
 }
 
-void Session::clearEvents() {
+void SessionCore::clearEvents() {
   if (recordedEvents().empty()) return;
   Edits next = edits_;
   next.erase("event+");
@@ -67,7 +68,7 @@ void Session::clearEvents() {
   message_ = refused ? *refused : "perturbations cleared";
 }
 
-std::optional<std::string> Session::fireEjection() {
+std::optional<std::string> SessionCore::fireEjection() {
   if (!study::takesEvent(spec_, study::kEjectEvent)) {
     message_ = "this scene takes no ejections";
     return message_;
@@ -77,7 +78,7 @@ std::optional<std::string> Session::fireEjection() {
   return refused;
 }
 
-bool Session::perturbPress() {
+bool SessionCore::perturbPress() {
   // a body under the pointer takes a spring; else the fluid takes a point circulation (on release)
   const auto p = viewPoint(mouse_x_, mouse_y_);
   const auto s = shownSampleData();
@@ -96,7 +97,7 @@ bool Session::perturbPress() {
   return false;
 }
 
-void Session::perturbTick() {
+void SessionCore::perturbTick() {
   // the interval just played, at the spring's pull at its start; a loop back starts afresh
   PerturbDrag& d = *drag_;
   const double now = playback_->time();
@@ -109,7 +110,7 @@ void Session::perturbTick() {
     if (g.label == d.target) d.body_x = g.x, d.body_y = g.y;
 }
 
-void Session::perturbRelease() {
+void SessionCore::perturbRelease() {
   if (fluid_press_) {
     // a click (not a drag) in the fluid: a point circulation there, now
     const std::array<float, 2> press = *fluid_press_;
@@ -134,23 +135,6 @@ void Session::perturbRelease() {
   if (d.events.empty()) return;
   if (!recordEvents(d.events))
     message_ = "recorded a pull on the " + d.target + " (" + std::to_string(d.events.size()) + " force intervals)";
-}
-
-void Session::addPerturbation(viz::Frame& frame) const {
-  // the spring of a drag, from the body to the pointer
-  if (!drag_ || frame.panels.empty()) return;
-  viz::Polyline spring;
-  spring.points = {{float(drag_->body_x), float(drag_->body_y)}, {float(drag_->x), float(drag_->y)}};
-  spring.color = {0.8f, 0.1f, 0.1f, 0.9f};
-  spring.width_px = 2.5f;
-  spring.dash_px = 8;
-  frame.panels.front().items.emplace_back(std::move(spring));
-  viz::Disc grip;
-  grip.center = {float(drag_->x), float(drag_->y)};
-  grip.radius = 5;
-  grip.radius_px = true;
-  grip.fill = {0.8f, 0.1f, 0.1f, 0.9f};
-  frame.panels.front().items.emplace_back(grip);
 }
 
 }  // namespace ambient::viewer

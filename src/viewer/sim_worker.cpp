@@ -9,7 +9,7 @@
 
 namespace ambient::viewer {
 
-SimWorker::SimWorker(History& history)
+SimWorker::SimWorker(RunHistory& history)
     : history_(history), thread_(std::make_unique<LatestJobThread<Job>>([this](const Job& job) { runUnlessStopped(job); })) {}
 
 SimWorker::~SimWorker() {

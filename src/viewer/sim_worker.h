@@ -7,7 +7,7 @@
 #include <memory>
 #include <vector>
 
-#include "viewer/history.h"
+#include "viewer/run_history.h"
 #include "viewer/latest_job.h"
 
 namespace ambient::viewer {
@@ -21,7 +21,7 @@ struct RunSegment {
 
 class SimWorker {
  public:
-  explicit SimWorker(History& history);
+  explicit SimWorker(RunHistory& history);
   ~SimWorker();  // stops the run and joins the thread
   SimWorker(const SimWorker&) = delete;
   SimWorker& operator=(const SimWorker&) = delete;
@@ -47,7 +47,7 @@ class SimWorker {
   void run(const Job& job);
   void simulate(const Job& job);
 
-  History& history_;
+  RunHistory& history_;
   std::atomic<long> latest_{0};  // generation of the newest job
   std::atomic<long> rhs_{0};
   std::unique_ptr<LatestJobThread<Job>> thread_;

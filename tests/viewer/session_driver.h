@@ -3,22 +3,10 @@
 #include <string>
 
 #include "image/image.h"
+#include "session_core/core_driver.h"
 #include "viewer/session.h"
 
 namespace ambient::viewer::testing {
-
-inline std::string scenePath(const std::string& name) { return std::string(AMBIENT_SOURCE_DIR) + "/scenes/" + name; }
-
-// a paused 640 × 360 session of a scene in scenes/
-inline SessionOptions options(const std::string& scene, std::vector<std::string> sets = {}) {
-  SessionOptions o;
-  o.scene = scenePath(scene);
-  o.sets = std::move(sets);
-  o.width = 640;
-  o.height = 360;
-  o.playing = false;
-  return o;
-}
 
 // n frames of dt seconds of wall time each
 inline const image::Image& frames(Session& s, int n, double dt = 1.0 / 30) {

@@ -1,5 +1,5 @@
 // The session benchmark: frame rate with the panels open, and edit-to-frame latency.
-#include "viewer/session_bench.h"
+#include "bench/view/session_bench.h"
 
 #include <algorithm>
 #include <chrono>
