@@ -39,15 +39,17 @@ TEST(RunHistory, ASampleIsAppendedWhileAReaderBuildsFromTheHistory) {
   RunHistory h;
   h.reset(1);
   ASSERT_TRUE(h.append(1, sampleAt(0)));
-  bool appended = false;
+  // (the future outlives the read: were the lock held, the append would finish after it)
+  std::future<bool> done;
+  bool appended_during_read = false;
   h.read([&](const HistoryData& d) {
     EXPECT_EQ(d.samples.size(), 1u);
-    auto done = std::async(std::launch::async, [&] { return h.append(1, sampleAt(1)); });
-    ASSERT_EQ(done.wait_for(std::chrono::seconds(30)), std::future_status::ready);
-    appended = done.get();
+    done = std::async(std::launch::async, [&] { return h.append(1, sampleAt(1)); });
+    appended_during_read = done.wait_for(std::chrono::seconds(30)) == std::future_status::ready;
     EXPECT_EQ(d.samples.size(), 1u);  // the reader's samples stay as they were until its next read
   });
-  EXPECT_TRUE(appended);
+  EXPECT_TRUE(appended_during_read);
+  EXPECT_TRUE(done.get());
   h.read([&](const HistoryData& d) { EXPECT_EQ(d.samples.size(), 2u); });
 }
 
