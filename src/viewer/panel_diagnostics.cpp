@@ -75,9 +75,10 @@ void drawDiagnosticsPanel(SessionCore& core, ViewState& view) {
     const ImVec2 at = ImGui::GetCursorScreenPos();
     ImGui::Dummy(ImVec2(avail.x, std::max(avail.y, 60 * s)));
     const ImVec2 wp = ImGui::GetWindowPos(), ws = ImGui::GetWindowSize();
-    if (!ImGui::IsWindowCollapsed())
+    if (!ImGui::IsWindowCollapsed()) {
       view.plot_window = {wp.x, wp.y, ws.x, ws.y};
       view.plot_rect = {at.x, at.y, avail.x, std::max(avail.y, 60 * s)};
+    }
   }
   ImGui::End();
 }
