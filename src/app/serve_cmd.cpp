@@ -57,6 +57,7 @@ int runServe(const ServeArgs& args) {
   o.session.at = args.at;
   o.session.export_dir = o.config.out_dir;
   o.session.esc_quits = false;  // the page has nothing to close
+  o.session.front_end = "ambient serve";
   o.port = args.port;
   o.jpeg_quality = args.quality;
   o.exit_after = args.exit_after;

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "scene/scene_text_edit.h"
 #include "scene/sections.h"
 #include "scene/toml_section.h"
 
@@ -14,6 +15,7 @@ namespace ambient::scene {
 
 struct SceneDocument::Impl {
   std::string path;
+  std::string source;  // the file's text, for text() to edit in place
   toml::table root;
   SpecUse use = SpecUse::Data;
 };
@@ -155,6 +157,7 @@ SceneDocument SceneDocument::fromText(const std::string& path, const std::string
 }
 
 void SceneDocument::parse(const std::string& text) {
+  impl_->source = text;
   try {
     impl_->root = toml::parse(text, impl_->path);
   } catch (const toml::parse_error& e) {
@@ -193,6 +196,14 @@ std::string SceneDocument::text(const std::vector<std::string>& overrides) const
   spec(overrides);
   toml::table root = impl_->root;
   for (const std::string& o : overrides) applyOverride(root, o);
+  // the user's own text, edited (scene_text_edit.h), when that gives the same document; else
+  // the document written anew
+  if (const std::optional<std::string> edited = editSceneText(impl_->source, overrides)) {
+    try {
+      if (toml::parse(*edited) == root) return *edited;
+    } catch (const toml::parse_error&) {
+    }
+  }
   std::ostringstream out;
   out << root << "\n";
   return out.str();

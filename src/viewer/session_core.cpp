@@ -29,7 +29,7 @@ bool sameGrid(const Timeline& a, const Timeline& b) {
 SessionCore::SessionCore(const SessionOptions& o)
     : doc_(std::make_shared<scene::SceneDocument>(o.scene, scene::SpecUse::Frames)), scene_path_(o.scene), edits_(o.sets),
       history_(o.history_bytes), picture_width_(o.width), picture_height_(o.height), export_dir_(o.export_dir),
-      esc_quits_(o.esc_quits) {
+      esc_quits_(o.esc_quits), front_end_(o.front_end) {
   spec_ = doc_->spec(edits_.overrides());
   file_time_ = fileTime(scene_path_);
   worker_ = std::make_unique<SimWorker>(history_);

@@ -37,6 +37,7 @@ struct SessionOptions {
   std::string export_dir;          // where Save PNG / Save as scene / Render MP4 write ("" = cwd)
   bool esc_quits = true;           // Esc asks the front-end to close (a window; a served page has no such key)
   size_t history_bytes = RunHistory::kDefaultCapBytes;  // the history's cap
+  std::string front_end = "ambient view";  // who saves a scene, for its header line
 };
 
 // an export the view carries out (it needs GL): the picture as PNG, the run as MP4
@@ -200,6 +201,7 @@ class SessionCore {
   std::array<char, 256> export_stem_{"ambient_view"};
   std::string export_dir_;
   bool esc_quits_ = true;
+  std::string front_end_;  // "ambient view" or "ambient serve", in a saved scene's header
   std::vector<ExportRequest> exports_;
 };
 

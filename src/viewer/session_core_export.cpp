@@ -1,5 +1,6 @@
 // The session core's exports: the scene text (edits, camera, playhead), the export file names,
 // and the requests the view carries out with GL (PNG, MP4).
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -10,12 +11,28 @@
 namespace ambient::viewer {
 
 std::string SessionCore::sceneText() const {
-  // the edits, the camera, and the playhead as the still's time ([render] at)
+  // the edits, the camera, and the playhead as the still's time ([render] at), written into the
+  // user's own text (scene_text_edit.h)
   std::vector<std::string> sets = edits_.with("render.at", formatNumber(playback_->time()));
-  // the original's file name only: a saved scene may be downloaded by a page of `serve`, and
-  // the directories above it are none of the page's business
-  std::string head = "# saved by ambient view from " + std::filesystem::path(scene_path_).filename().string() + "\n";
-  for (const std::string& o : sets) head += "#   --set " + o + "\n";
+  // a pan left a centre behind; once the camera is not fixed again it means nothing
+  if (spec_.view.camera.mode != scene::CameraMode::Fixed)
+    sets.erase(std::remove_if(sets.begin(), sets.end(), [](const std::string& o) { return o.rfind("view.center=", 0) == 0; }),
+               sets.end());
+  // one header line: who saved it from which original (its file name only: a saved scene may be
+  // downloaded by a page of `serve`, and the directories above it are none of the page's
+  // business), and what was changed; the values themselves are in place below
+  std::vector<std::string> keys;
+  int events = 0;
+  for (const std::string& o : sets) {
+    const std::string key = o.substr(0, o.find('='));
+    if (!key.empty() && key.back() == '+') ++events;
+    else if (std::find(keys.begin(), keys.end(), key) == keys.end()) keys.push_back(key);
+  }
+  std::string head = "# saved by " + front_end_ + " from " + std::filesystem::path(scene_path_).filename().string() +
+                     "; changed:";
+  for (const std::string& k : keys) head += " " + k;
+  if (events > 0) head += " (and " + std::to_string(events) + " [[event]] tables added at the end)";
+  head += "\n";
   // after a branch the file holds the latest parameters from t = 0, which is not the run shown
   if (segments_.size() > 1) {
     const Timeline& tl = playback_->timeline();

@@ -80,7 +80,10 @@ TEST(SessionCore, AnEjectionIsRecordedAsAnEventAndCleared) {
   EXPECT_TRUE(c.shortcut(Key::E));
   ASSERT_EQ(c.recordedEvents().size(), 1u);
   EXPECT_GT(c.generation(), gen);
-  EXPECT_NE(c.sceneText().find(c.recordedEvents()[0].substr(0, 10)), std::string::npos);
+  // saved as an [[event]] table at the end, the header counting it
+  const std::string text = c.sceneText();
+  EXPECT_NE(text.find("\n[[event]]\nkind = "), std::string::npos) << text;
+  EXPECT_NE(text.find("(and 1 [[event]] tables added at the end)"), std::string::npos) << text;
   ASSERT_TRUE(c.waitForSimulation(60));
   EXPECT_EQ(c.status().error, "");
   c.clearEvents();
