@@ -3,7 +3,7 @@
 # Sourced by scripts/demo and scripts/test.
 ambient_packages=(
   cmake g++ make pkg-config
-  libosmesa6-dev libglm-dev libeigen3-dev
+  libosmesa6-dev libeigen3-dev
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   libimgui-dev libpng-dev libtomlplusplus-dev libcli11-dev libgtest-dev
   fonts-dejavu-core ffmpeg

@@ -10,7 +10,7 @@
 #include "app/signals.h"
 #include "bench/soak_bench.h"
 #include "viewer/session_bench.h"
-#include "web/serve_bench.h"
+#include "bench/serve_bench.h"
 
 namespace ambient::app {
 

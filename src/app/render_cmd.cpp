@@ -1,5 +1,5 @@
 // `ambient render`: scene -> frames -> PNG still, PNG sequence or MP4, through the study
-// layer's pipeline (study/pipeline.h), with a progress bar, signals and thread priorities.
+// layer's pipeline (pipeline/pipeline.h), with a progress bar, signals and thread priorities.
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -18,7 +18,7 @@
 #include "study/animation.h"
 #include "study/figure.h"
 #include "study/output_path.h"
-#include "study/pipeline.h"
+#include "pipeline/pipeline.h"
 #include "study/sweep_animation.h"
 #include "vector/figure_writer.h"
 
@@ -118,7 +118,7 @@ void renderFigure(const scene::SceneDocument& doc, scene::SceneSpec spec, const 
     makeParentDirectories(args.output);
     vector::writeVectorFigure(frame, fig.dpi, args.output);  // the same frame as paths and text
   } else {
-    writeStill(frame, spec.render.msaa, args.output);
+    pipeline::writeStill(frame, spec.render.msaa, args.output);
   }
   if (!args.data.empty()) writeFigureData(args.data, rows);
 }
@@ -128,35 +128,35 @@ void renderStill(const scene::SceneSpec& spec, const RenderArgs& args) {
   const double t = args.at.value_or(spec.render.at.value_or(spec.simulate.t_end));
   auto anim = makeAnimation(spec, tl, spec.render.width, spec.render.height);
   anim->prepare(std::max(t, tl.t_end));
-  writeStill(anim->frameAt(t), spec.render.msaa, args.output);
+  pipeline::writeStill(anim->frameAt(t), spec.render.msaa, args.output);
 }
 
 // a lower scheduling priority (nice +5) for the calling thread only, for the rest of its life
 // (without privileges it cannot be raised again); best effort
 void yieldToEncoder() { setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 5); }
 
-// Frames [first, last) of `total` (--frames) through the pipeline (study/pipeline.h), with a
+// Frames [first, last) of `total` (--frames) through the pipeline (pipeline/pipeline.h), with a
 // progress bar, stopping on a signal.
 int renderFrames(const scene::SceneSpec& spec, const RenderArgs& args, OutputKind kind, int total,
                  const std::function<viz::Frame(int)>& frameAt) {
   const auto [first, last] = frameRange(args.frames, total);
-  study::PipelineJob job;
+  pipeline::PipelineJob job;
   // while x264 keeps both cores busy, llvmpipe rasterizing on this thread (no rasterizer
   // threads to hand work to) costs the least CPU; a user's LP_NUM_THREADS still wins
   job.rasterizer_threads = kind == OutputKind::Video && spec.render.msaa == 0 ? 0 : -1;
-  job.output = kind == OutputKind::Video ? study::FrameOutput::Video : study::FrameOutput::Sequence;
+  job.output = kind == OutputKind::Video ? pipeline::FrameOutput::Video : pipeline::FrameOutput::Sequence;
   job.path = args.output;
   job.first = first;
   job.last = last;
   job.frameAt = frameAt;
   Progress progress("rendering", last - first, args.quiet);
-  study::PipelineHooks hooks;
+  pipeline::PipelineHooks hooks;
   hooks.stop = [] { return stopRequested(); };
   hooks.progress = [&](long written) { progress.update(written); };
   // the encoder thread's libx264 calls are the video's serial path (x264's lookahead runs
   // there); drawing and simulating have slack, so they yield the cores to it when contended
   hooks.tune_thread = yieldToEncoder;
-  const study::PipelineResult r = study::runPipeline(spec.render, job, hooks);
+  const pipeline::PipelineResult r = pipeline::runPipeline(spec.render, job, hooks);
   progress.finish();
   if (r.written == 0) return r.stopped ? 128 + stopSignal() : kOk;
   if (r.stopped) {
@@ -195,7 +195,7 @@ int renderSweep(const scene::SceneDocument& doc, const scene::SceneSpec& spec, c
   if (kind != OutputKind::Still)
     return renderFrames(spec, args, kind, sweep.frames(), [&](int i) { return sweep.frameAt(i); });
   // a still: the last frame, the whole curve beside the last value's run at t_end
-  writeStill(sweep.frameAt(sweep.frames() - 1), spec.render.msaa, args.output);
+  pipeline::writeStill(sweep.frameAt(sweep.frames() - 1), spec.render.msaa, args.output);
   return kOk;
 }
 

@@ -27,7 +27,7 @@
 #include "sim/vortex_system.h"
 #include "study/animation.h"
 #include "study/errors.h"
-#include "study/pipeline.h"
+#include "pipeline/pipeline.h"
 #include "study/system.h"
 #include "viz/vortex_view.h"
 
@@ -89,13 +89,13 @@ void benchStages(const BenchOptions& a, const scene::SceneSpec& spec, output::X2
   const double whole_ms = msSince(t0) / n;
   t0 = Clock::now();
   for (int i = 0; i < n; ++i) {
-    renderer.drawInBands(frames[i], kVideoBandRows, [&](const uint8_t* rgba, int y0, int rows) {
+    renderer.drawInBands(frames[i], pipeline::kVideoBandRows, [&](const uint8_t* rgba, int y0, int rows) {
       output::rgbaRowsToYuv420Bt709(rgba, w, y0, rows, planes);
     });
   }
   const double banded_ms = msSince(t0) / n;
   std::printf("  draw + read back + RGBA->yuv420p  %.2f ms/frame whole, %.2f in bands of %d rows\n",
-              whole_ms, banded_ms, kVideoBandRows);
+              whole_ms, banded_ms, pipeline::kVideoBandRows);
 
   // encode (convert + x264) on the sink's thread
   const std::string tmp = (std::filesystem::temp_directory_path() / "ambient_bench_stage.mp4").string();

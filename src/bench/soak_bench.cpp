@@ -12,7 +12,7 @@
 #include "scene/load_scene.h"
 #include "sim/stop.h"
 #include "study/animation.h"
-#include "study/pipeline.h"
+#include "pipeline/pipeline.h"
 #include "study/timeline.h"
 
 namespace ambient::bench {
@@ -81,18 +81,18 @@ bool benchSoak(const SoakOptions& o) {
   anim->prepare(tl.t_end);
   report.row(0);  // after preparing: the run's history is in memory
 
-  study::PipelineJob job;
-  job.output = study::FrameOutput::Video;
+  pipeline::PipelineJob job;
+  job.output = pipeline::FrameOutput::Video;
   job.path = out.string();
   job.first = 0;
   job.last = tl.frames;
   job.frameAt = [&](int i) { return anim->frameAt(tl.frameTime(i)); };
-  study::PipelineHooks hooks;
+  pipeline::PipelineHooks hooks;
   hooks.stop = [] { return sim::stopRequested(); };
   hooks.progress = [&](long written) {
     if (written % o.report_every == 0) report.row(written);
   };
-  const study::PipelineResult r = study::runPipeline(spec.render, job, hooks);
+  const pipeline::PipelineResult r = pipeline::runPipeline(spec.render, job, hooks);
   report.row(r.written);
   std::printf("soak: %d frames in %.1f s (%.1f fps)%s, MP4 of %.1f MiB\n", r.written, report.wallSeconds(),
               r.written / report.wallSeconds(), r.stopped ? ", stopped early" : "",

@@ -1,6 +1,6 @@
 #pragma once
 // The soak benchmark behind `ambient bench soak`: one long video through the real render
-// pipeline (study/pipeline.h), with the process's resident memory and the frame rate printed
+// pipeline (pipeline/pipeline.h), with the process's resident memory and the frame rate printed
 // at intervals, so that a leak or a slowdown over minutes of video shows as a trend. Flat is
 // the goal (docs/benchmarks.md, "Soak").
 #include <string>

@@ -15,4 +15,4 @@ ambient_embed_files(ambient_render ${PROJECT_SOURCE_DIR}/shaders render/shader_s
                     *.vert *.frag *.glsl)
 target_compile_definitions(ambient_render PRIVATE GL_GLEXT_PROTOTYPES)
 target_link_libraries(ambient_render PUBLIC ambient_viz ambient_image
-                      PRIVATE ambient_font ambient_imgui_gl3 PkgConfig::OSMESA PkgConfig::IMGUI glm::glm)
+                      PRIVATE ambient_font ambient_imgui_gl3 PkgConfig::OSMESA PkgConfig::IMGUI)

@@ -6,4 +6,4 @@ find_package(Boost 1.74 REQUIRED)
 ambient_layer(ambient_web)
 ambient_embed_files(ambient_web ${CMAKE_CURRENT_SOURCE_DIR}/page web/page_assets.h ambient::web::pageFiles
                     *.html *.js *.css)
-target_link_libraries(ambient_web PUBLIC ambient_viewer Boost::headers Threads::Threads PRIVATE ambient_output PkgConfig::TURBOJPEG)
+target_link_libraries(ambient_web PUBLIC ambient_frontend ambient_viewer Boost::headers Threads::Threads PRIVATE ambient_output PkgConfig::TURBOJPEG)

@@ -1,6 +1,8 @@
 // Admission of HTTP connections, and who makes room.
 #include "web/connection_table.h"
 
+#include <vector>
+
 namespace ambient::web {
 
 uint64_t ConnectionTable::admit(const std::string& address, Clock::time_point now) {
@@ -31,6 +33,14 @@ void ConnectionTable::remove(uint64_t id) {
   const auto count = per_address_count_.find(it->second.address);
   if (count != per_address_count_.end() && --count->second <= 0) per_address_count_.erase(count);
   open_.erase(it);
+}
+
+void ConnectionTable::closeAll() {
+  // a closer may end its session at once, which removes it from open_: copy them first
+  std::vector<Closer> closers;
+  for (auto& [id, c] : open_)
+    if (c.closer) closers.push_back(c.closer);
+  for (const Closer& close : closers) close();
 }
 
 int ConnectionTable::from(const std::string& address) const {

@@ -29,6 +29,9 @@ class ConnectionTable {
   // requests of a kept-alive connection).
   void setWaiting(uint64_t id, bool waiting, Clock::time_point now = Clock::now());
   void remove(uint64_t id);
+  // Closes every connection (calls each closer; each leaves the table when its session ends):
+  // the server's shutdown.
+  void closeAll();
 
   int size() const { return static_cast<int>(open_.size()); }
   int from(const std::string& address) const;

@@ -123,8 +123,10 @@ void HttpSession::respond(Request req) {
 void HttpSession::sendFramePng(bool keep) {
   const auto image = hub_.lastImage();
   if (!image) return send(http::status::service_unavailable, "text/plain", "no frame yet\n", keep);
-  // encoded on FramePng's thread; the answer goes out on the network thread
-  hub_.framePng().encode(image, [self = shared_from_this(), keep](std::shared_ptr<const std::string> png) {
+  // encoded on FramePng's thread; the answer goes out on the network thread, which keeps
+  // running until it has (the work guard: a shutdown awaits it)
+  auto work = asio::make_work_guard(stream_.get_executor());
+  hub_.framePng().encode(image, [self = shared_from_this(), keep, work](std::shared_ptr<const std::string> png) {
     asio::post(self->stream_.get_executor(), [self, keep, png] { self->send(http::status::ok, "image/png", *png, keep); });
   });
 }

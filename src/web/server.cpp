@@ -5,12 +5,12 @@
 
 #include <unistd.h>
 
-#include <atomic>
 #include <chrono>
 #include <exception>
-#include <mutex>
+#include <future>
 #include <thread>
 
+#include "frontend/session_thread.h"
 #include "scene/load_scene.h"
 #include "sim/stop.h"
 #include "web/log.h"
@@ -22,6 +22,9 @@ namespace {
 namespace asio = boost::asio;
 using tcp = asio::ip::tcp;
 using Clock = std::chrono::steady_clock;
+
+// s the shutdown waits for the connections to close before it stops the network thread
+constexpr int kCloseGrace_s = 2;
 
 // accepts connections while it lives; the hub's ConnectionTable lets each in, makes room for it
 // or refuses it (closed at once)
@@ -85,8 +88,8 @@ std::string serverUrl(const Access& access, int port) {
 int runServer(const ServerOptions& o) {
   scene::loadScene(o.session.scene, o.session.sets, scene::SpecUse::Frames);  // a bad scene fails before listening
   SharedState state;
-  // the hub outlives the io_context: the handlers still queued when it goes hold sessions and
-  // clients, whose destructors tell the hub they are gone
+  // the hub outlives the io_context: should a peer not close in time, the handlers still
+  // queued when the io_context goes hold sessions and clients, whose destructors tell the hub
   Hub hub(state, o.config.limits);
   asio::io_context io(1);
   ServeConfig config = o.config;  // the port, once bound, names the token's cookie
@@ -105,29 +108,25 @@ int runServer(const ServerOptions& o) {
   };
 
   // the session and the encoder; an error in either stops the server and is rethrown here
-  std::mutex error_mutex;
-  std::exception_ptr error;
-  const auto guarded = [&](auto body) {
-    return [&, body] {
-      try {
-        body();
-      } catch (...) {
-        std::lock_guard lock(error_mutex);
-        if (!error) error = std::current_exception();
-        state.stop = true;
-      }
-    };
-  };
   const LoopOptions loop{config.out_dir, o.jpeg_quality, 60};
-  std::atomic<bool> session_ready{false};
-  std::thread session_thread(guarded([&] {
-    viewer::Session session(o.session);
-    session_ready = true;
-    runSessionLoop(session, state, loop, post);
-  }));
-  std::thread encoder_thread(guarded([&] { runEncoderLoop(state, loop, post); }));
+  frontend::SessionThread session(
+      o.session, [&](viewer::Session& s) { runSessionLoop(s, state, loop, post); },
+      [&](std::exception_ptr e) {
+        if (e) state.stop = true;
+      });
+  std::exception_ptr encoder_error;
+  std::thread encoder_thread([&] {
+    try {
+      runEncoderLoop(state, loop, post);
+    } catch (...) {
+      encoder_error = std::current_exception();
+      state.stop = true;
+    }
+  });
+  // the network thread ends when nothing is left to do (every handler has completed), or
+  // when stopped; a handler that throws is logged, never fatal
+  std::promise<void> network_done;
   std::thread network_thread([&] {
-    // the network thread ends when stopped; a handler that throws is logged, never fatal
     while (!io.stopped()) {
       try {
         io.run();
@@ -135,30 +134,39 @@ int runServer(const ServerOptions& o) {
         logLine(std::string("network error: ") + e.what());
       }
     }
+    network_done.set_value();
   });
 
   // the main thread waits for the session, then announces the URL, then for a stop
-  while (!session_ready && !state.stop && !sim::stopRequested()) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  if (session_ready && o.on_listening) o.on_listening(serverUrl(config.access, listener->port()));
+  while (!session.ready() && !session.ended() && !sim::stopRequested()) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  if (session.ready() && o.on_listening) o.on_listening(serverUrl(config.access, listener->port()));
   const auto t0 = Clock::now();
   while (!state.stop && !sim::stopRequested() && !(o.stop && *o.stop)) {
     if (o.exit_after > 0 && std::chrono::duration<double>(Clock::now() - t0).count() > o.exit_after) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
 
-  // shutdown: the session and the encoder first, then the clients, then the network
+  // shutdown: the session and the encoder first (nothing is posted after them), then the
+  // listener and every connection are closed on the network thread, and the network thread
+  // runs until their handlers have all completed: the close frames and the last answers go
+  // out, and every session and client is gone before the hub is
   state.stop = true;
-  session_thread.join();
+  session.join();
   encoder_thread.join();
   asio::post(io, [&] {
     listener->close();
     hub.closeAll();
+    hub.connections().closeAll();
   });
-  std::this_thread::sleep_for(std::chrono::milliseconds(50));  // the close frames go out
-  io.stop();
+  // a peer that never answers the close (it stopped reading) is not waited for past this
+  if (network_done.get_future().wait_for(std::chrono::seconds(kCloseGrace_s)) != std::future_status::ready) {
+    logLine("stopped with connections that did not close within " + std::to_string(kCloseGrace_s) + " s");
+    io.stop();
+  }
   network_thread.join();
-  hub.framePng().join();  // a PNG still being encoded posts its answer to the stopped io_context
-  if (error) std::rethrow_exception(error);
+  hub.framePng().join();  // (after a stop: a PNG still being encoded posts to the stopped io_context)
+  if (session.error()) std::rethrow_exception(session.error());
+  if (encoder_error) std::rethrow_exception(encoder_error);
   return 0;
 }
 

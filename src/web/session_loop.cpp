@@ -1,12 +1,12 @@
-// The session thread and the encoder thread.
+// The session thread (its loop is frontend/session_loop.h's) and the encoder thread.
 #include "web/session_loop.h"
 
 #include <chrono>
 #include <cstring>
 #include <exception>
 #include <set>
-#include <thread>
 
+#include "frontend/session_loop.h"
 #include "output/h264_stream.h"
 #include "web/downloads.h"
 #include "web/jpeg.h"
@@ -16,7 +16,7 @@
 namespace ambient::web {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using frontend::Clock;
 
 std::string filesJson(const std::vector<ExportFile>& files) {
   std::string j = "{\"type\":\"files\",\"files\":[";
@@ -106,14 +106,25 @@ void publishStatus(viewer::Session& session, SharedState& state, const LoopState
 
 void runSessionLoop(viewer::Session& session, SharedState& state, const LoopOptions& options, const Post& post) {
   LoopState ls;
-  auto last_tick = Clock::now(), last_list = Clock::time_point{};
-  const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / options.max_fps));
-  while (!state.stop) {
-    const auto now = Clock::now();
-    for (const Inbound& in : state.inbox.drain()) applyGuarded(session, in, ls, post);
-    session.tick(std::chrono::duration<double>(now - last_tick).count());
-    last_tick = now;
-
+  auto last_list = Clock::time_point{};
+  bool join = false;  // this pass' picture goes out even if unchanged
+  frontend::LoopHooks<Inbound> hooks;
+  hooks.apply = [&](viewer::Session& s, Inbound& in) { applyGuarded(s, in, ls, post); };
+  // a frame when someone watches and the picture may have changed ...
+  hooks.wants_frame = [&](viewer::Session& s) {
+    join = state.render_now.exchange(false);
+    return state.clients > 0 && (join || s.needsRender());
+  };
+  // ... sent only if it did
+  hooks.present = [&](viewer::Session&, const image::Image& img) {
+    ++ls.frames;
+    if (join || !ls.last || !samePicture(img, *ls.last)) {
+      ls.last = std::make_shared<const image::Image>(img);
+      state.to_encoder.put(RawFrame{ls.last, ls.acks, ++ls.frame_number});
+      ls.unanswered.clear();
+    }
+  };
+  hooks.after = [&](viewer::Session& s, Clock::time_point now) {
     // the output directory, for the downloads the page offers
     if (now - last_list > std::chrono::milliseconds(500)) {
       last_list = now;
@@ -125,26 +136,14 @@ void runSessionLoop(viewer::Session& session, SharedState& state, const LoopOpti
         post([json = filesJson(ls.files)](Hub& hub) { hub.textAll(json); });
       }
     }
-
-    // a frame when someone watches and the picture may have changed; sent only if it did
-    const bool join = state.render_now.exchange(false);
-    if (state.clients > 0 && (join || session.needsRender())) {
-      const image::Image& img = session.render();
-      ++ls.frames;
-      if (join || !ls.last || !samePicture(img, *ls.last)) {
-        ls.last = std::make_shared<const image::Image>(img);
-        state.to_encoder.put(RawFrame{ls.last, ls.acks, ++ls.frame_number});
-        ls.unanswered.clear();
-      }
-    }
     // pings the picture did not change for are answered without a frame
     if (!ls.unanswered.empty()) {
       post([acks = ls.unanswered](Hub& hub) { hub.acks(acks); });
       ls.unanswered.clear();
     }
-    publishStatus(session, state, ls);
-    state.inbox.waitUntil(now + period);
-  }
+    publishStatus(s, state, ls);
+  };
+  frontend::runLoop(session, state.inbox, state.stop, options.max_fps, hooks);
 }
 
 void runEncoderLoop(SharedState& state, const LoopOptions& options, const Post& post) {

@@ -5,17 +5,15 @@
 // io_context.
 #include <array>
 #include <atomic>
-#include <chrono>
-#include <condition_variable>
 #include <cstdint>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <string>
-#include <vector>
 
+#include "frontend/inbox.h"
+#include "frontend/latest_slot.h"
 #include "image/image.h"
-#include "web/latest_slot.h"
 #include "web/messages.h"
 
 namespace ambient::web {
@@ -25,38 +23,6 @@ struct Inbound {
   int client = 0;
   Message message;
   bool log = true;  // within its client's log budget: the session may log it (an edit)
-};
-
-// Bounded: a full inbox drops the newest message (the limit is far above what the rate limits
-// let in; it guards against a stalled session thread).
-class Inbox {
- public:
-  static constexpr size_t kCapacity = 4096;
-  bool push(Inbound in) {
-    {
-      std::lock_guard lock(mutex_);
-      if (items_.size() >= kCapacity) return false;
-      items_.push_back(std::move(in));
-    }
-    arrived_.notify_one();
-    return true;
-  }
-  // Sleeps until `until` or the next message, whichever is first (input is shown at once).
-  void waitUntil(std::chrono::steady_clock::time_point until) {
-    std::unique_lock lock(mutex_);
-    arrived_.wait_until(lock, until, [&] { return !items_.empty(); });
-  }
-  std::vector<Inbound> drain() {
-    std::lock_guard lock(mutex_);
-    std::vector<Inbound> out;
-    out.swap(items_);
-    return out;
-  }
-
- private:
-  std::mutex mutex_;
-  std::condition_variable arrived_;
-  std::vector<Inbound> items_;
 };
 
 // a rendered frame on its way to the encoder: the picture and, per client, the newest ping
@@ -83,8 +49,10 @@ struct SessionStatus {
 };
 
 struct SharedState {
-  Inbox inbox;
-  LatestSlot<RawFrame> to_encoder;
+  // bounded: a full inbox drops the newest message (the limit is far above what the rate
+  // limits let in; it guards against a stalled session thread)
+  frontend::Inbox<Inbound> inbox;
+  frontend::LatestSlot<RawFrame> to_encoder;
   std::atomic<int> clients{0};
   std::atomic<bool> render_now{false};  // a client joined or changed codec: send a fresh frame
   std::atomic<int> jpeg_clients{0}, h264_clients{0};  // the encoder makes what someone wants

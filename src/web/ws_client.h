@@ -24,9 +24,9 @@
 #include <memory>
 #include <string>
 
+#include "frontend/latest_slot.h"
 #include "web/frame_chain.h"
 #include "web/hub.h"
-#include "web/latest_slot.h"
 #include "web/rate_limit.h"
 
 namespace ambient::web {
@@ -64,7 +64,7 @@ class WsClient : public std::enable_shared_from_this<WsClient> {
   Hub& hub_;
   int id_ = 0;
   Codec codec_ = Codec::Jpeg;
-  LatestSlot<std::shared_ptr<const EncodedFrame>> frame_;   // JPEG
+  frontend::LatestSlot<std::shared_ptr<const EncodedFrame>> frame_;   // JPEG
   FrameChain chain_{kMaxChain};                             // H.264
   std::deque<std::string> texts_;
   std::shared_ptr<const EncodedFrame> writing_frame_;

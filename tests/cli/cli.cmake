@@ -19,6 +19,8 @@ endfunction()
 
 ambient_cli(bad_input bad_input.sh)
 ambient_cli(help_version help_version.sh)
+# src/'s layers include only lower ones, and no headers include in a loop (no binary needed)
+ambient_cli(layering layering.sh)
 ambient_cli(simulate_csv simulate_csv.sh)
 ambient_cli(render_outputs render_outputs.sh)
 ambient_cli(compare_images compare_images.sh)

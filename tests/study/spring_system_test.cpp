@@ -15,7 +15,7 @@
 #include "spring_system.h"
 #include "study/animation.h"
 #include "study/errors.h"
-#include "study/pipeline.h"
+#include "pipeline/pipeline.h"
 #include "study/run_sampler.h"
 #include "temp_dir_test.h"
 
@@ -71,8 +71,8 @@ TEST_F(SpringSystemTest, DrawsTheMassWhereTheSolutionPutsIt) {
   anim->prepare(tl.t_end);
   // half a period apart the mass is at +x0 then at -x0
   const double half_period = std::numbers::pi / 2;
-  study::writeStill(anim->frameAt(0), 0, file("t0.png"));
-  study::writeStill(anim->frameAt(half_period), 0, file("half.png"));
+  pipeline::writeStill(anim->frameAt(0), 0, file("t0.png"));
+  pipeline::writeStill(anim->frameAt(half_period), 0, file("half.png"));
   const image::Image a = image::readPng(file("t0.png")), b = image::readPng(file("half.png"));
   ASSERT_EQ(a.width, 320);
   EXPECT_TRUE(isMass(pixelAt(a, 1.0, 1.0)));
@@ -86,7 +86,7 @@ TEST_F(SpringSystemTest, MatchesItsGolden) {
   const study::Timeline tl = study::Timeline::of(spec);
   auto anim = study::makeAnimation(spec, tl, spec.render.width, spec.render.height);
   anim->prepare(tl.t_end);
-  study::writeStill(anim->frameAt(0.4), 0, file("actual.png"));
+  pipeline::writeStill(anim->frameAt(0.4), 0, file("actual.png"));
   if (std::getenv("AMBIENT_UPDATE_GOLDEN")) {
     std::filesystem::copy_file(file("actual.png"), kGolden, std::filesystem::copy_options::overwrite_existing);
     GTEST_SKIP() << "golden updated: " << kGolden << " (look at it before committing)";
@@ -101,15 +101,15 @@ TEST_F(SpringSystemTest, RunsThroughThePipelineAndStopsWhenAsked) {
   const study::Timeline tl = study::Timeline::of(spec);
   auto anim = study::makeAnimation(spec, tl, spec.render.width, spec.render.height);
   anim->prepare(tl.t_end);
-  study::PipelineJob job;
+  pipeline::PipelineJob job;
   job.path = file("frames") + "/";
   job.first = 2;
   job.last = 7;
   job.frameAt = [&](int i) { return anim->frameAt(tl.frameTime(i)); };
   long last_progress = 0;
-  study::PipelineHooks hooks;
+  pipeline::PipelineHooks hooks;
   hooks.progress = [&](long n) { last_progress = n; };
-  const study::PipelineResult r = study::runPipeline(spec.render, job, hooks);
+  const pipeline::PipelineResult r = pipeline::runPipeline(spec.render, job, hooks);
   EXPECT_EQ(r.written, 5);
   EXPECT_FALSE(r.stopped);
   EXPECT_EQ(last_progress, 5);
@@ -123,7 +123,7 @@ TEST_F(SpringSystemTest, RunsThroughThePipelineAndStopsWhenAsked) {
   job.frameAt = [&](int i) { return again->frameAt(tl.frameTime(i)); };
   int asked = 0;
   hooks.stop = [&] { return ++asked > 2; };
-  const study::PipelineResult s = study::runPipeline(spec.render, job, hooks);
+  const pipeline::PipelineResult s = pipeline::runPipeline(spec.render, job, hooks);
   EXPECT_TRUE(s.stopped);
   EXPECT_EQ(s.written, 2);
 }

@@ -1,13 +1,13 @@
-// Back-pressure (src/web/latest_slot.h): a slow consumer gets the newest value, never a queue;
+// Back-pressure (src/frontend/latest_slot.h): a slow consumer gets the newest value, never a queue;
 // what it missed is counted; a waiting consumer wakes for a value and times out without one.
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <thread>
 
-#include "web/latest_slot.h"
+#include "frontend/latest_slot.h"
 
-using ambient::web::LatestSlot;
+using ambient::frontend::LatestSlot;
 
 TEST(ServeSlot, ASlowConsumerGetsTheNewestValueOnly) {
   LatestSlot<int> slot;

@@ -1,5 +1,5 @@
 // The serve benchmark: an in-process server, a Beast WebSocket client, wall-clock times.
-#include "web/serve_bench.h"
+#include "bench/serve_bench.h"
 
 #include <unistd.h>
 

@@ -9,7 +9,7 @@
 #include "scene/scene_spec.h"
 #include "viz/frame.h"
 
-namespace ambient::study {
+namespace ambient::pipeline {
 
 // Rows per read back band of a video frame (render::Renderer::drawInBands): 32 rows of 1080p
 // RGBA are 240 KB, which stay in the core's L2 cache from read back to conversion.
@@ -47,4 +47,4 @@ PipelineResult runPipeline(const scene::RenderSpec& render, const PipelineJob& j
 // one picture into a PNG file (its directory created if needed)
 void writeStill(const viz::Frame& frame, int msaa, const std::string& path);
 
-}  // namespace ambient::study
+}  // namespace ambient::pipeline

@@ -1,5 +1,5 @@
 // The render pipeline (pipeline.h): simulation thread -> queue -> draw -> sink.
-#include "study/pipeline.h"
+#include "pipeline/pipeline.h"
 
 #include <cmath>
 #include <exception>
@@ -12,7 +12,7 @@
 #include "sim/stop.h"
 #include "study/output_path.h"
 
-namespace ambient::study {
+namespace ambient::pipeline {
 namespace {
 
 struct Queued {
@@ -29,7 +29,7 @@ void call(const std::function<void()>& f) {
 void writeStill(const viz::Frame& frame, int msaa, const std::string& path) {
   render::OffscreenRenderer renderer({frame.width, frame.height, msaa});
   const image::Image image = renderer.draw(frame);
-  makeParentDirectories(path);
+  study::makeParentDirectories(path);
   auto sink = output::makePngSink(path);
   sink->write(image, 0);
   sink->finish();
@@ -51,7 +51,7 @@ PipelineResult runPipeline(const scene::RenderSpec& spec, const PipelineJob& job
     o.fps = static_cast<int>(std::lround(spec.fps));
     o.crf = spec.crf;
     o.preset = spec.preset;
-    makeParentDirectories(job.path);
+    study::makeParentDirectories(job.path);
     auto mp4 = output::makeMp4Sink(job.path, o);
     if (spec.msaa == 0) video = mp4.get();  // banded read back is single-sampled only
     sink = std::move(mp4);
@@ -118,4 +118,4 @@ PipelineResult runPipeline(const scene::RenderSpec& spec, const PipelineJob& job
   return result;
 }
 
-}  // namespace ambient::study
+}  // namespace ambient::pipeline

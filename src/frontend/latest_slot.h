@@ -9,7 +9,7 @@
 #include <optional>
 #include <utility>
 
-namespace ambient::web {
+namespace ambient::frontend {
 
 template <class T>
 class LatestSlot {
@@ -61,4 +61,4 @@ class LatestSlot {
   long dropped_ = 0;
 };
 
-}  // namespace ambient::web
+}  // namespace ambient::frontend
