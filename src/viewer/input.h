@@ -5,13 +5,9 @@
 #include <cstdint>
 #include <variant>
 
-namespace ambient::viewer {
+#include "viewer/keys.h"  // Key
 
-// the keys the session and its text fields use
-enum class Key {
-  Space, Enter, Escape, Tab, Backspace, Delete, Insert, Home, End, PageUp, PageDown,
-  Left, Right, Up, Down, A, C, E, F, H, L, P, R, V, X, Y, Z, F1, Count
-};
+namespace ambient::viewer {
 
 struct MouseMove {
   float x = 0, y = 0;  // px of the image

@@ -3,7 +3,8 @@
 // and, when it says its Origin, come from the server's own page (request_guard.h); it must
 // carry the access token (access.h). Else 403. Then it serves:
 //   GET /             the page (index.html; loaded with ?token=, it sets the token cookie),
-//                     GET /client.js and /style.css its files
+//                     GET /client.js, /keys.js (generated from viewer/keys.h) and
+//                     /style.css its files
 //   GET /status       the session and the server as JSON (clients, frames, t, edits, widgets)
 //   GET /frame.png    the newest frame as the session rendered it (PNG, the test's reference),
 //                     encoded off the network thread (frame_png.h)

@@ -1,7 +1,6 @@
 // The page's input messages -> session events, every field checked.
 #include "web/messages.h"
 
-#include <array>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -11,12 +10,6 @@ namespace ambient::web {
 namespace {
 
 using viewer::Key;
-
-constexpr std::array<const char*, static_cast<int>(Key::Count)> kKeyNames = {
-    "Space", "Enter", "Escape", "Tab", "Backspace", "Delete", "Insert", "Home", "End", "PageUp", "PageDown",
-    "Left",  "Right", "Up",     "Down", "A",        "C",      "E",      "F",    "H",   "L",      "P",
-    "R",     "V",     "X",      "Y",    "Z",        "F1"};
-static_assert(kKeyNames.back() != nullptr, "one name per viewer::Key");
 
 // the fields of a message split at single spaces; the last field of an edit keeps its spaces
 std::vector<std::string_view> fields(std::string_view text, size_t at_most) {
@@ -124,13 +117,14 @@ size_t fieldCount(char type) {
 }  // namespace
 
 const char* keyName(Key key) {
+  // the names are string literals (viewer/keys.h), so their views end in a NUL
   const int i = static_cast<int>(key);
-  return i >= 0 && i < static_cast<int>(Key::Count) ? kKeyNames[i] : "?";
+  return i >= 0 && i < static_cast<int>(Key::Count) ? viewer::kKeys[i].name.data() : "?";
 }
 
 Key keyByName(std::string_view name) {
-  for (int i = 0; i < static_cast<int>(Key::Count); ++i)
-    if (name == kKeyNames[i]) return static_cast<Key>(i);
+  for (const viewer::KeySpelling& k : viewer::kKeys)
+    if (name == k.name) return k.key;
   return Key::Count;
 }
 

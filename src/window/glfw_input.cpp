@@ -8,38 +8,15 @@
 namespace ambient::window {
 namespace {
 
+// GLFW's key code -> the session's key, by the table's GLFW column (viewer/keys.h); the
+// keypad's Enter is Enter too
 std::optional<viewer::Key> keyOf(int glfw_key) {
-  using viewer::Key;
   switch (glfw_key) {
-    case GLFW_KEY_SPACE: return Key::Space;
-    case GLFW_KEY_ENTER:
-    case GLFW_KEY_KP_ENTER: return Key::Enter;
-    case GLFW_KEY_ESCAPE: return Key::Escape;
-    case GLFW_KEY_TAB: return Key::Tab;
-    case GLFW_KEY_BACKSPACE: return Key::Backspace;
-    case GLFW_KEY_DELETE: return Key::Delete;
-    case GLFW_KEY_INSERT: return Key::Insert;
-    case GLFW_KEY_HOME: return Key::Home;
-    case GLFW_KEY_END: return Key::End;
-    case GLFW_KEY_PAGE_UP: return Key::PageUp;
-    case GLFW_KEY_PAGE_DOWN: return Key::PageDown;
-    case GLFW_KEY_LEFT: return Key::Left;
-    case GLFW_KEY_RIGHT: return Key::Right;
-    case GLFW_KEY_UP: return Key::Up;
-    case GLFW_KEY_DOWN: return Key::Down;
-    case GLFW_KEY_A: return Key::A;
-    case GLFW_KEY_C: return Key::C;
-    case GLFW_KEY_E: return Key::E;
-    case GLFW_KEY_P: return Key::P;
-    case GLFW_KEY_F: return Key::F;
-    case GLFW_KEY_H: return Key::H;
-    case GLFW_KEY_L: return Key::L;
-    case GLFW_KEY_R: return Key::R;
-    case GLFW_KEY_V: return Key::V;
-    case GLFW_KEY_X: return Key::X;
-    case GLFW_KEY_Y: return Key::Y;
-    case GLFW_KEY_Z: return Key::Z;
-    case GLFW_KEY_F1: return Key::F1;
+#define AMBIENT_GLFW_CASE(name, glfw, dom) \
+  case GLFW_KEY_##glfw: return viewer::Key::name;
+    AMBIENT_KEYS(AMBIENT_GLFW_CASE)
+#undef AMBIENT_GLFW_CASE
+    case GLFW_KEY_KP_ENTER: return viewer::Key::Enter;
     default: return std::nullopt;
   }
 }

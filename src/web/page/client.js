@@ -218,12 +218,9 @@
     e.preventDefault();
   }, { passive: false });
 
-  const keys = {
-    ' ': 'Space', Enter: 'Enter', Escape: 'Escape', Tab: 'Tab', Backspace: 'Backspace', Delete: 'Delete',
-    Insert: 'Insert', Home: 'Home', End: 'End', PageUp: 'PageUp', PageDown: 'PageDown', ArrowLeft: 'Left',
-    ArrowRight: 'Right', ArrowUp: 'Up', ArrowDown: 'Down', F1: 'F1',
-  };
-  const keyName = (e) => keys[e.key] || (/^[acefhlprvxyz]$/i.test(e.key) ? e.key.toUpperCase() : null);
+  // KeyboardEvent.key -> the server's name of the key: keys.js, generated at build time from
+  // the C++ key table (src/viewer/keys.h)
+  const keyName = (e) => ambientKeys[e.key] || null;
   canvas.addEventListener('keydown', (e) => {
     modifiers(e);
     const k = keyName(e);
