@@ -74,7 +74,7 @@ void Hub::frame(EncodedFrame f) {
 }
 
 void Hub::acks(const std::map<int, uint32_t>& acks) {
-  for (const auto& [id, ping] : acks) text(id, "{\"type\":\"ack\",\"id\":" + std::to_string(ping) + "}");
+  for (const auto& [id, ping] : acks) text(id, JsonWriter().begin().field("type", "ack").field("id", ping).end().str());
 }
 
 void Hub::text(int id, const std::string& json) {
@@ -93,41 +93,31 @@ std::string Hub::statusJson() {
     s = state_.status;
   }
   const HubCounters& k = counters_;
-  std::string j = "{";
-  j += "\"clients\":" + std::to_string(clients()) + ",\"clients_joined\":" + std::to_string(k.clients_joined) +
-       ",\"clients_refused\":" + std::to_string(k.clients_refused) + ",\"h264_clients\":" + std::to_string(h264Clients()) +
-       ",\"key_requests\":" + std::to_string(k.key_requests);
-  j += ",\"frames_sent\":" + std::to_string(k.frames_sent) + ",\"frames_skipped\":" + std::to_string(k.frames_skipped) +
-       ",\"frames_rendered\":" + std::to_string(s.frames_rendered) +
-       ",\"last_frame\":" + std::to_string(last_ ? last_->number : 0);
-  j += ",\"messages\":" + std::to_string(k.messages) + ",\"refused\":" + std::to_string(k.refused) +
-       ",\"rate_dropped\":" + std::to_string(k.rate_dropped) + ",\"inbox_dropped\":" + std::to_string(k.inbox_dropped) +
-       ",\"events_applied\":" + std::to_string(s.events_applied);
-  j += ",\"http_requests\":" + std::to_string(k.http_requests) + ",\"http_refused\":" + std::to_string(k.http_refused) +
-       ",\"host_refused\":" + std::to_string(k.host_refused) + ",\"origin_refused\":" + std::to_string(k.origin_refused) +
-       ",\"token_refused\":" + std::to_string(k.token_refused) + ",\"clients_timed_out\":" + std::to_string(k.clients_timed_out) +
-       ",\"connections\":" + std::to_string(connections_.size()) +
-       ",\"connections_evicted\":" + std::to_string(connections_.evicted()) +
-       ",\"connections_refused\":" + std::to_string(connections_.refused());
-  j += ",\"t\":" + jsonNumber(s.t) + ",\"playing\":" + (s.playing ? "true" : "false") +
-       ",\"complete\":" + (s.complete ? "true" : "false") +
-       ",\"generation\":" + std::to_string(s.generation) + ",\"width\":" + std::to_string(s.width) +
-       ",\"height\":" + std::to_string(s.height) + ",\"ui_scale\":" + jsonNumber(s.ui_scale) +
-       ",\"message\":" + jsonString(s.message);
-  j += ",\"edits\":{";
-  bool first = true;
-  for (const auto& [key, value] : s.edits) {
-    j += (first ? "" : ",") + jsonString(key) + ":" + jsonString(value);
-    first = false;
-  }
-  j += "},\"widgets\":{";
-  first = true;
+  JsonWriter j;
+  // the clients, the frames and the messages
+  j.begin().field("clients", clients()).field("clients_joined", k.clients_joined).field("clients_refused", k.clients_refused);
+  j.field("h264_clients", h264Clients()).field("key_requests", k.key_requests);
+  j.field("frames_sent", k.frames_sent).field("frames_skipped", k.frames_skipped).field("frames_rendered", s.frames_rendered);
+  j.field("last_frame", last_ ? last_->number : 0u);
+  j.field("messages", k.messages).field("refused", k.refused).field("rate_dropped", k.rate_dropped);
+  j.field("inbox_dropped", k.inbox_dropped).field("events_applied", s.events_applied);
+  // HTTP and the connections
+  j.field("http_requests", k.http_requests).field("http_refused", k.http_refused).field("host_refused", k.host_refused);
+  j.field("origin_refused", k.origin_refused).field("token_refused", k.token_refused);
+  j.field("clients_timed_out", k.clients_timed_out).field("connections", connections_.size());
+  j.field("connections_evicted", connections_.evicted()).field("connections_refused", connections_.refused());
+  // the session
+  j.field("t", s.t).field("playing", s.playing).field("complete", s.complete).field("generation", s.generation);
+  j.field("width", s.width).field("height", s.height).field("ui_scale", double(s.ui_scale)).field("message", s.message);
+  j.key("edits").begin();
+  for (const auto& [key, value] : s.edits) j.field(key, value);
+  j.end().key("widgets").begin();
   for (const auto& [key, r] : s.widgets) {
-    j += (first ? "" : ",") + jsonString(key) + ":[" + jsonNumber(r[0]) + "," + jsonNumber(r[1]) + "," +
-         jsonNumber(r[2]) + "," + jsonNumber(r[3]) + "]";
-    first = false;
+    j.key(key).beginArray();
+    for (const float v : r) j.value(double(v));
+    j.endArray();
   }
-  return j + "}}";
+  return j.end().end().str();
 }
 
 }  // namespace ambient::web

@@ -159,7 +159,9 @@ int runServer(const ServerOptions& o) {
     hub.connections().closeAll();
   });
   // a peer that never answers the close (it stopped reading) is not waited for past this
-  if (network_done.get_future().wait_for(std::chrono::seconds(kCloseGrace_s)) != std::future_status::ready) {
+  if (network_done.get_future().wait_for(std::chrono::seconds(kCloseGrace_s)) == std::future_status::ready) {
+    logLine("stopped: every connection closed");
+  } else {
     logLine("stopped with connections that did not close within " + std::to_string(kCloseGrace_s) + " s");
     io.stop();
   }

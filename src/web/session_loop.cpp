@@ -19,11 +19,10 @@ namespace {
 using frontend::Clock;
 
 std::string filesJson(const std::vector<ExportFile>& files) {
-  std::string j = "{\"type\":\"files\",\"files\":[";
-  for (size_t i = 0; i < files.size(); ++i)
-    j += std::string(i ? "," : "") + "{\"name\":" + jsonString(files[i].name) + ",\"bytes\":" + std::to_string(files[i].bytes) +
-         ",\"mtime\":" + std::to_string(files[i].mtime_ns) + "}";
-  return j + "]}";
+  JsonWriter j;
+  j.begin().field("type", "files").key("files").beginArray();
+  for (const ExportFile& f : files) j.begin().field("name", f.name).field("bytes", f.bytes).field("mtime", f.mtime_ns).end();
+  return j.endArray().end().str();
 }
 
 bool samePicture(const image::Image& a, const image::Image& b) {
@@ -61,8 +60,10 @@ void apply(viewer::Session& session, const Inbound& in, LoopState& ls, const Pos
     if (in.log)
       logLine("client " + std::to_string(in.client) + ": edit " + printable(edit->key) + " = " + printable(edit->value) +
               (refused ? " refused: " + printable(*refused, 160) : ""));
-    const std::string json = "{\"type\":\"edit\",\"key\":" + jsonString(edit->key) + ",\"ok\":" +
-                             (refused ? "false,\"error\":" + jsonString(*refused) : std::string("true")) + "}";
+    JsonWriter j;
+    j.begin().field("type", "edit").field("key", edit->key).field("ok", !refused);
+    if (refused) j.field("error", *refused);
+    const std::string json = j.end().str();
     post([client = in.client, json](Hub& hub) { hub.text(client, json); });
     ++ls.events;
   } else if (const auto* p = std::get_if<PingMessage>(&in.message)) {

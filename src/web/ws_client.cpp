@@ -40,8 +40,8 @@ void WsClient::start(beast::http::request<beast::http::string_body> request) {
                             [self](beast::error_code) {});
       return;
     }
-    self->sendText("{\"type\":\"hello\",\"client\":" + std::to_string(self->id_) + ",\"session\":" +
-                   jsonString(self->hub_.sessionId()) + "}");
+    self->sendText(
+        JsonWriter().begin().field("type", "hello").field("client", self->id_).field("session", self->hub_.sessionId()).end().str());
     self->read();
   });
 }
