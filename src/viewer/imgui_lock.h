@@ -1,13 +1,10 @@
 #pragma once
-// Dear ImGui's current context is one global of the library (Debian's build has no
-// thread-local GImGui), so two threads that use ImGui at once (the session's panels, and the
-// text layer of a renderer on the video export thread) corrupt each other's state. Every use
-// of ImGui or of a renderer by the viewer's threads holds this lock (recursive: nested uses
-// on one thread are fine).
-#include <mutex>
+// The ImGui lock is the render layer's (render/imgui_lock.h); this name stays for the
+// session's files until they include that header themselves.
+#include "render/imgui_lock.h"
 
 namespace ambient::viewer {
 
-std::recursive_mutex& imguiLock();
+using render::imguiLock;
 
 }  // namespace ambient::viewer

@@ -5,7 +5,7 @@
 
 #include "output/mp4_sink.h"
 #include "render/offscreen_renderer.h"
-#include "viewer/imgui_lock.h"
+#include "render/imgui_lock.h"
 #include "viewer/scene_adapter.h"
 
 namespace ambient::viewer {
@@ -79,13 +79,13 @@ void VideoExport::run(scene::SceneSpec spec, std::string path) {
     // the renderer's text layer uses ImGui: created, drawn and destroyed under the lock
     std::unique_ptr<render::OffscreenRenderer> renderer;
     {
-      std::lock_guard lock(imguiLock());
+      std::lock_guard lock(render::imguiLock());
       renderer = std::make_unique<render::OffscreenRenderer>(render::RenderOptions{o.width, o.height, spec.render.msaa});
     }
     struct Release {
       std::unique_ptr<render::OffscreenRenderer>& r;
       ~Release() {
-        std::lock_guard lock(imguiLock());
+        std::lock_guard lock(render::imguiLock());
         r.reset();
       }
     } release{renderer};
@@ -100,7 +100,7 @@ void VideoExport::run(scene::SceneSpec spec, std::string path) {
       const long k = std::min<long>(static_cast<long>(i) * tl.substeps, last);
       const viz::Frame frame = picture->frame(samples, k);
       {
-        std::lock_guard lock(imguiLock());
+        std::lock_guard lock(render::imguiLock());
         renderer->draw(frame, image);
       }
       sink->write(image, i);

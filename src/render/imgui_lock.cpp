@@ -1,11 +1,11 @@
 // The process-wide ImGui lock.
-#include "viewer/imgui_lock.h"
+#include "render/imgui_lock.h"
 
-namespace ambient::viewer {
+namespace ambient::render {
 
 std::recursive_mutex& imguiLock() {
   static std::recursive_mutex lock;
   return lock;
 }
 
-}  // namespace ambient::viewer
+}  // namespace ambient::render
