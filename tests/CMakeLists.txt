@@ -27,6 +27,8 @@ ambient_test_folder(video video ambient_bench ambient_output ambient_image PkgCo
 include(golden/golden.cmake)
 include(cli/cli.cmake)
 ambient_test_folder(viewer viewer ambient_viewer)
+# the runtime both front-ends share: the inbox, the session thread and its loop (needs GL)
+ambient_test_folder(frontend viewer ambient_frontend)
 # `ambient serve`: its pieces without a network, then the server in chromium and under abuse
 ambient_test_folder(web serve ambient_web ambient_output PkgConfig::LIBAV)
 include(browser/browser.cmake)
