@@ -23,7 +23,9 @@ struct LoopOptions {
   std::string h264_preset = "superfast";
 };
 
-// Until state.stop: the session thread's loop. Throws what the session throws.
+// Until state.stop: the session thread's loop (frontend::runLoop with the web's hooks: a
+// client's message applied, a changed picture to the encoder, the status and the downloads
+// published). Throws what the session throws.
 void runSessionLoop(viewer::Session& session, SharedState& state, const LoopOptions& options, const Post& post);
 // Until state.stop: the encoder thread's loop.
 void runEncoderLoop(SharedState& state, const LoopOptions& options, const Post& post);
