@@ -34,6 +34,8 @@ ambient_test_folder(session_core viewer ambient_session_core)
 add_test(NAME session_core_has_no_gl COMMAND ${CMAKE_COMMAND} "-DSOURCES=${AMBIENT_SESSION_CORE_SOURCES}"
          -DSRC=${PROJECT_SOURCE_DIR}/src -P ${CMAKE_CURRENT_SOURCE_DIR}/session_core/no_gl.cmake)
 set_tests_properties(session_core_has_no_gl PROPERTIES LABELS "unit;viewer")
+# the runtime both front-ends share: the inbox, the session thread and its loop (needs GL)
+ambient_test_folder(frontend viewer ambient_frontend)
 # `ambient serve`: its pieces without a network, then the server in chromium and under abuse
 ambient_test_folder(web serve ambient_web ambient_output PkgConfig::LIBAV)
 include(browser/browser.cmake)

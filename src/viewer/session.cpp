@@ -8,7 +8,7 @@
 #include "image/png.h"
 #include "render/offscreen_renderer.h"
 #include "render/ui_layer.h"
-#include "viewer/imgui_lock.h"
+#include "render/imgui_lock.h"
 #include "viewer/panels.h"
 #include "viewer/picture_overlays.h"
 #include "viewer/ui_context.h"
@@ -19,7 +19,7 @@ using Clock = std::chrono::steady_clock;
 }  // namespace
 
 Session::Session(const SessionOptions& o) : core_(o), width_(o.width), height_(o.height) {
-  std::lock_guard lock(imguiLock());
+  std::lock_guard lock(render::imguiLock());
   view_.ui_scale = o.ui_scale;
   view_.esc_quits = o.esc_quits;
   view_.video = &video_;
@@ -29,7 +29,7 @@ Session::Session(const SessionOptions& o) : core_(o), width_(o.width), height_(o
 Session::~Session() {
   // the renderers and the ImGui context go under the lock (the export thread may be drawing)
   video_.cancel();
-  std::lock_guard lock(imguiLock());
+  std::lock_guard lock(render::imguiLock());
   still_renderer_.reset();
   releaseTarget();
   ui_.reset();
@@ -76,7 +76,7 @@ void Session::handle(const InputEvent& event) {
     return;
   }
   // panels first; what they do not take goes to the core (camera, perturbation, shortcuts)
-  std::lock_guard lock(imguiLock());
+  std::lock_guard lock(render::imguiLock());
   ui_->handle(event);
   if (const auto* k = std::get_if<KeyEvent>(&event)) {
     if (k->down && (!ui_->wantsKeyboard() || ui_->releasedSinceFrame())) shortcut(k->key);
@@ -163,7 +163,7 @@ viz::Frame Session::sceneAndOverlays() {
 
 const image::Image& Session::render() {
   const auto t0 = Clock::now();
-  std::lock_guard lock(imguiLock());
+  std::lock_guard lock(render::imguiLock());
   core_.beginFrame();
   ensureRenderer();
   core_.preparePicture(width_, height_);
@@ -196,7 +196,7 @@ const image::Image& Session::render() {
 // --- exports that need GL
 
 image::Image Session::sceneFrame() {
-  std::lock_guard lock(imguiLock());
+  std::lock_guard lock(render::imguiLock());
   const scene::SceneSpec& spec = core_.spec();
   // a new scene: a new renderer (its size, its msaa)
   if (!still_renderer_ || still_spec_ != core_.specVersion())

@@ -1,12 +1,12 @@
-// The session thread and the encoder thread.
+// The session thread (its loop is frontend/session_loop.h's) and the encoder thread.
 #include "web/session_loop.h"
 
 #include <chrono>
 #include <cstring>
 #include <exception>
 #include <set>
-#include <thread>
 
+#include "frontend/session_loop.h"
 #include "output/h264_stream.h"
 #include "web/downloads.h"
 #include "web/jpeg.h"
@@ -16,14 +16,13 @@
 namespace ambient::web {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using frontend::Clock;
 
 std::string filesJson(const std::vector<ExportFile>& files) {
-  std::string j = "{\"type\":\"files\",\"files\":[";
-  for (size_t i = 0; i < files.size(); ++i)
-    j += std::string(i ? "," : "") + "{\"name\":" + jsonString(files[i].name) + ",\"bytes\":" + std::to_string(files[i].bytes) +
-         ",\"mtime\":" + std::to_string(files[i].mtime_ns) + "}";
-  return j + "]}";
+  JsonWriter j;
+  j.begin().field("type", "files").key("files").beginArray();
+  for (const ExportFile& f : files) j.begin().field("name", f.name).field("bytes", f.bytes).field("mtime", f.mtime_ns).end();
+  return j.endArray().end().str();
 }
 
 bool samePicture(const image::Image& a, const image::Image& b) {
@@ -61,8 +60,10 @@ void apply(viewer::Session& session, const Inbound& in, LoopState& ls, const Pos
     if (in.log)
       logLine("client " + std::to_string(in.client) + ": edit " + printable(edit->key) + " = " + printable(edit->value) +
               (refused ? " refused: " + printable(*refused, 160) : ""));
-    const std::string json = "{\"type\":\"edit\",\"key\":" + jsonString(edit->key) + ",\"ok\":" +
-                             (refused ? "false,\"error\":" + jsonString(*refused) : std::string("true")) + "}";
+    JsonWriter j;
+    j.begin().field("type", "edit").field("key", edit->key).field("ok", !refused);
+    if (refused) j.field("error", *refused);
+    const std::string json = j.end().str();
     post([client = in.client, json](Hub& hub) { hub.text(client, json); });
     ++ls.events;
   } else if (const auto* p = std::get_if<PingMessage>(&in.message)) {
@@ -106,14 +107,25 @@ void publishStatus(viewer::Session& session, SharedState& state, const LoopState
 
 void runSessionLoop(viewer::Session& session, SharedState& state, const LoopOptions& options, const Post& post) {
   LoopState ls;
-  auto last_tick = Clock::now(), last_list = Clock::time_point{};
-  const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / options.max_fps));
-  while (!state.stop) {
-    const auto now = Clock::now();
-    for (const Inbound& in : state.inbox.drain()) applyGuarded(session, in, ls, post);
-    session.tick(std::chrono::duration<double>(now - last_tick).count());
-    last_tick = now;
-
+  auto last_list = Clock::time_point{};
+  bool join = false;  // this pass' picture goes out even if unchanged
+  frontend::LoopHooks<Inbound> hooks;
+  hooks.apply = [&](viewer::Session& s, Inbound& in) { applyGuarded(s, in, ls, post); };
+  // a frame when someone watches and the picture may have changed ...
+  hooks.wants_frame = [&](viewer::Session& s) {
+    join = state.render_now.exchange(false);
+    return state.clients > 0 && (join || s.needsRender());
+  };
+  // ... sent only if it did
+  hooks.present = [&](viewer::Session&, const image::Image& img) {
+    ++ls.frames;
+    if (join || !ls.last || !samePicture(img, *ls.last)) {
+      ls.last = std::make_shared<const image::Image>(img);
+      state.to_encoder.put(RawFrame{ls.last, ls.acks, ++ls.frame_number});
+      ls.unanswered.clear();
+    }
+  };
+  hooks.after = [&](viewer::Session& s, Clock::time_point now) {
     // the output directory, for the downloads the page offers
     if (now - last_list > std::chrono::milliseconds(500)) {
       last_list = now;
@@ -125,26 +137,14 @@ void runSessionLoop(viewer::Session& session, SharedState& state, const LoopOpti
         post([json = filesJson(ls.files)](Hub& hub) { hub.textAll(json); });
       }
     }
-
-    // a frame when someone watches and the picture may have changed; sent only if it did
-    const bool join = state.render_now.exchange(false);
-    if (state.clients > 0 && (join || session.needsRender())) {
-      const image::Image& img = session.render();
-      ++ls.frames;
-      if (join || !ls.last || !samePicture(img, *ls.last)) {
-        ls.last = std::make_shared<const image::Image>(img);
-        state.to_encoder.put(RawFrame{ls.last, ls.acks, ++ls.frame_number});
-        ls.unanswered.clear();
-      }
-    }
     // pings the picture did not change for are answered without a frame
     if (!ls.unanswered.empty()) {
       post([acks = ls.unanswered](Hub& hub) { hub.acks(acks); });
       ls.unanswered.clear();
     }
-    publishStatus(session, state, ls);
-    state.inbox.waitUntil(now + period);
-  }
+    publishStatus(s, state, ls);
+  };
+  frontend::runLoop(session, state.inbox, state.stop, options.max_fps, hooks);
 }
 
 void runEncoderLoop(SharedState& state, const LoopOptions& options, const Post& post) {

@@ -1,5 +1,5 @@
 // The render pipeline (pipeline.h): simulation thread -> queue -> draw -> sink.
-#include "study/pipeline.h"
+#include "pipeline/pipeline.h"
 
 #include <cmath>
 #include <exception>
@@ -14,7 +14,7 @@
 #include "sim/stop.h"
 #include "study/output_path.h"
 
-namespace ambient::study {
+namespace ambient::pipeline {
 namespace {
 
 struct Queued {
@@ -32,7 +32,7 @@ void writeStill(const viz::Frame& frame, int msaa, const std::string& path) {
   render::OffscreenRenderer renderer({frame.width, frame.height, msaa});
   image::Image image = renderer.draw(frame);
   image::unpremultiply(image);  // a transparent background's edges, as PNG stores them
-  makeParentDirectories(path);
+  study::makeParentDirectories(path);
   auto sink = output::makePngSink(path);
   sink->write(image, 0);
   sink->finish();
@@ -55,14 +55,14 @@ PipelineResult runPipeline(const scene::RenderSpec& spec, const PipelineJob& job
     o.fps = static_cast<int>(std::lround(spec.fps));
     o.crf = spec.crf;
     o.preset = spec.preset;
-    makeParentDirectories(job.path);
+    study::makeParentDirectories(job.path);
     auto mp4 = output::makeMp4Sink(job.path, o);
     if (spec.msaa == 0) video = mp4.get();  // banded read back is single-sampled only
     sink = std::move(mp4);
   } else if (is_video) {
     // GIF, WebM, MOV: whole frames, alpha kept where the job asks for it
     output::VideoOptions o{w, h, static_cast<int>(std::lround(spec.fps)), spec.crf, spec.preset, job.transparent};
-    makeParentDirectories(job.path);
+    study::makeParentDirectories(job.path);
     sink = output::makeVideoSink(job.path, format, o);
   } else {
     const auto level = spec.png == scene::PngLevel::Small ? image::PngLevel::Small : image::PngLevel::Fast;
@@ -128,4 +128,4 @@ PipelineResult runPipeline(const scene::RenderSpec& spec, const PipelineJob& job
   return result;
 }
 
-}  // namespace ambient::study
+}  // namespace ambient::pipeline
