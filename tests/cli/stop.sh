@@ -17,7 +17,9 @@ case "$CASE" in
   simulate) OUT=out.csv; cmd=(simulate "$SCENE" --csv "$OUT" --every 0.01 $LONG) ;;
   sweep) OUT=out.csv; cmd=(sweep "$SRC/scenes/fig3_5_frequency_response.toml" --csv "$OUT" --set sweep.T=100000) ;;
   figure) OUT=fig.png; cmd=(render "$SRC/scenes/fig3_6_frequency_response_params.toml" -o "$OUT" -q) ;;
-  still) OUT=still.png; cmd=(render "$SCENE" -o "$OUT" --at 1e6 --set simulate.t_end=1e6 --set render.duration=100 -q) ;;
+  # a driven platform: the integrator cannot take long steps (the default scene at rest can,
+  # and reaches 1e6 s within the second the test waits on an idle machine)
+  still) OUT=still.png; cmd=(render "$SRC/scenes/fig3_8_trajectories.toml" -o "$OUT" --at 40000 --set simulate.t_end=40000 --set render.duration=100 -q) ;;
   sweep-video) OUT=sweep.mp4; cmd=(render "$SRC/scenes/fig3_5_frequency_response.toml" --sweep -o "$OUT" -q --set sweep.T=100000) ;;
   *) echo "unknown case $CASE" >&2; exit 2 ;;
 esac
