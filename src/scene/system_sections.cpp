@@ -2,8 +2,9 @@
 #include "scene/system_sections.h"
 
 #include <deque>
-#include <mutex>
+#include <utility>
 
+#include "scene/named_registry.h"
 #include "scene/scene_error.h"
 #include "scene/sections.h"
 
@@ -34,50 +35,36 @@ std::deque<SystemSections> builtIn() {
   return {beanie, vortex};
 }
 
-// the entries, guarded: sweeps and figures load scenes on several threads
-struct Registry {
-  std::mutex mutex;
-  std::deque<SystemSections> entries = builtIn();  // a deque: entries never move
-};
-Registry& registry() {
-  static Registry r;
+// the entries, guarded (sweeps and figures load scenes on several threads); an entry handed
+// out is never changed, a replacement is a new one
+NamedRegistry<SystemSections>& registry() {
+  static NamedRegistry<SystemSections> r;
+  static const bool filled = [] {
+    for (SystemSections& s : builtIn()) r.add(s.name, s);
+    return true;
+  }();
+  (void)filled;
   return r;
 }
 
 }  // namespace
 
 void registerSystemSections(SystemSections s) {
-  Registry& r = registry();
-  std::lock_guard lock(r.mutex);
-  for (SystemSections& e : r.entries)
-    if (e.name == s.name) {
-      e = std::move(s);
-      return;
-    }
-  r.entries.push_back(std::move(s));
+  const std::string name = s.name;
+  registry().add(name, std::move(s));
 }
 
-const SystemSections* findSystemSections(const std::string& name) {
-  Registry& r = registry();
-  std::lock_guard lock(r.mutex);
-  for (const SystemSections& e : r.entries)
-    if (e.name == name) return &e;
-  return nullptr;
-}
+const SystemSections* findSystemSections(const std::string& name) { return registry().find(name); }
 
 std::vector<std::string> systemNames() {
-  Registry& r = registry();
-  std::lock_guard lock(r.mutex);
   std::vector<std::string> names;
-  for (const SystemSections& e : r.entries) names.push_back(e.name);
+  for (const auto& e : registry().all()) names.push_back(e->name);
   return names;
 }
 
 std::vector<KeyInfo> registeredSystemKeys() {
-  Registry& r = registry();
-  std::lock_guard lock(r.mutex);
   std::vector<KeyInfo> keys;
-  for (const SystemSections& e : r.entries) keys.insert(keys.end(), e.keys.begin(), e.keys.end());
+  for (const auto& e : registry().all()) keys.insert(keys.end(), e->keys.begin(), e->keys.end());
   return keys;
 }
 

@@ -2,8 +2,9 @@
 #include "study/system.h"
 
 #include <deque>
-#include <mutex>
+#include <utility>
 
+#include "scene/named_registry.h"
 #include "study/builtin_systems.h"
 #include "study/errors.h"
 
@@ -46,13 +47,15 @@ std::deque<SystemEntry> builtIn() {
   return {beanie, vortex};
 }
 
-// guarded: sweeps and figures run systems on several threads; a deque: entries never move
-struct Registry {
-  std::mutex mutex;
-  std::deque<SystemEntry> entries = builtIn();
-};
-Registry& registry() {
-  static Registry r;
+// guarded: sweeps and figures run systems on several threads; an entry handed out is never
+// changed, a replacement is a new one (scene/named_registry.h)
+scene::NamedRegistry<SystemEntry>& registry() {
+  static scene::NamedRegistry<SystemEntry> r;
+  static const bool filled = [] {
+    for (SystemEntry& e : builtIn()) r.add(e.sections.name, e);
+    return true;
+  }();
+  (void)filled;
   return r;
 }
 
@@ -60,21 +63,12 @@ Registry& registry() {
 
 void registerSystem(SystemEntry entry) {
   scene::registerSystemSections(entry.sections);
-  Registry& r = registry();
-  std::lock_guard lock(r.mutex);
-  for (SystemEntry& e : r.entries)
-    if (e.sections.name == entry.sections.name) {
-      e = std::move(entry);
-      return;
-    }
-  r.entries.push_back(std::move(entry));
+  const std::string name = entry.sections.name;
+  registry().add(name, std::move(entry));
 }
 
 const SystemEntry& systemOf(const scene::SceneSpec& spec) {
-  Registry& r = registry();
-  std::lock_guard lock(r.mutex);
-  for (const SystemEntry& e : r.entries)
-    if (e.sections.name == spec.system) return e;
+  if (const SystemEntry* e = registry().find(spec.system)) return *e;
   throw UsageError(spec.path + ": no system named '" + spec.system + "' is registered");
 }
 

@@ -61,7 +61,8 @@ struct SystemEntry {
   std::function<std::vector<double>(const scene::SceneSpec&)> metric;
 };
 
-// Adds (or replaces) a system, its scene part included.
+// Adds (or replaces) a system, its scene part included. A replacement is a new entry: a
+// reference systemOf handed out before it still reads the old, whole entry.
 void registerSystem(SystemEntry entry);
 // The entry of spec.system. Throws UsageError for a name nobody registered.
 const SystemEntry& systemOf(const scene::SceneSpec& spec);
