@@ -1,6 +1,7 @@
 // [platform] and [[beanie]]: the beanie-on-a-platform system (thesis Ch. 3, 4).
 #include "scene/limits.h"
 #include "scene/sections.h"
+#include "scene/system_sections.h"
 
 namespace ambient::scene {
 namespace {
@@ -74,6 +75,66 @@ void readBeanieSystem(Section& top, SceneSpec& spec) {
     spec.view.plate_h = size[1];
   }
   s.finish();
+}
+
+}  // namespace ambient::scene
+
+namespace ambient::scene {
+
+// [view] follow of beanie scenes: "beanies", "centroid", "platform" or "beanie N"
+std::optional<FollowSpec> readBeanieFollow(Section& s, const std::string& name, const SceneSpec& spec) {
+  FollowSpec f;
+  if (name == "beanies" || name == "centroid" || name == "platform") {
+    f.target = name;
+    return f;
+  }
+  if (name.rfind("beanie ", 0) != 0) return std::nullopt;
+  const std::string number = name.substr(7);
+  const int n = static_cast<int>(spec.beanie().beanies.size());
+  const bool digits = !number.empty() && number.size() < 6 &&
+                      number.find_first_not_of("0123456789") == std::string::npos;
+  const int i = digits ? std::stoi(number) : 0;
+  if (i < 1 || i > n)
+    s.fail("follow", "follow = \"" + name + "\" in [view] names no beanie (the scene has " +
+                         std::to_string(n) + ": \"beanie 1\" … \"beanie " + std::to_string(n) + "\")");
+  f.target = "beanie";
+  f.index = i - 1;
+  return f;
+}
+
+}  // namespace ambient::scene
+
+namespace ambient::scene {
+
+// [[event]] kind = "force": a constant force on the platform or a beanie over [t, t + duration)
+std::vector<EventKind> beanieEvents() {
+  EventKind force;
+  force.name = "force";
+  force.keys = {"t", "duration", "target", "beanie", "fx", "fy"};
+  force.read = [](Section& e, double t, SceneSpec& spec) {
+    sim::BeanieSystemSpec& bs = spec.beanie();
+    sim::ForceEvent f;
+    f.t = t;
+    f.duration = requiredEventNumber(e, "duration", Range::Positive, "force");
+    if (f.t + f.duration > spec.simulate.t_end)
+      e.fail("duration", e.label() + ": the force lasts until " + eventSeconds(f.t + f.duration) +
+                             ", after the end of the run ([simulate] t_end = " + eventSeconds(spec.simulate.t_end) + ")");
+    const std::string target = e.choice("target", "platform", {"platform", "beanie"});
+    const int n = static_cast<int>(bs.beanies.size());
+    if (target == "beanie") {
+      f.beanie = e.integer("beanie", 1, 1, n) - 1;
+    } else {
+      if (e.has("beanie")) e.fail("beanie", e.label() + ": 'beanie' is for target = \"beanie\"");
+      const sim::PlatformDrive d = bs.platform.drive;
+      if (d != sim::PlatformDrive::Free && d != sim::PlatformDrive::Tethered)
+        e.fail("target", e.label() + ": a force on the platform needs [platform] drive = \"free\" or \"tethered\" "
+                                     "(a driven platform's motion is prescribed)");
+    }
+    f.fx = e.number("fx", 0, Range::Any, kMaxMagnitude);
+    f.fy = e.number("fy", 0, Range::Any, kMaxMagnitude);
+    bs.forces.push_back(f);
+  };
+  return {force};
 }
 
 }  // namespace ambient::scene

@@ -12,17 +12,6 @@
 
 namespace ambient::scene {
 
-std::optional<Layer> layerNamed(const std::string& name) {
-  static const std::pair<const char*, Layer> kNames[] = {
-      {"platform", Layer::Platform}, {"trail", Layer::Trail},       {"ghosts", Layer::Ghosts},
-      {"beanie", Layer::Beanie},     {"flow", Layer::Flow},         {"streamlines", Layer::Streamlines},
-      {"trails", Layer::Trails},     {"vortices", Layer::Vortices}, {"body", Layer::Body},
-      {"path", Layer::Path},         {"colorbar", Layer::Colorbar}, {"overlay", Layer::Overlay}};
-  for (const auto& [n, l] : kNames)
-    if (name == n) return l;
-  return std::nullopt;
-}
-
 void readScene(Section& top, SceneSpec& spec) {
   // [scene] picks the system, which decides the other sections
   Section s = top.table("scene");
@@ -106,42 +95,32 @@ void readRender(Section& top, SceneSpec& spec) {
 }
 
 namespace {
-// [view] follow: "all", "beanies", "centroid", "beanie N", "platform" (beanie scenes) or
-// "cylinder" / "cylinder 1" (vortex scenes)
+// [view] follow: "all", or a subject the system reads (SystemSections::follow)
 FollowSpec readFollow(Section& s, const SceneSpec& spec) {
   const std::string name = s.text("follow", "all");
-  const bool beanie = spec.system == "beanie";
-  FollowSpec f;
-  if (name == "all") return f;
-  if (beanie && name == "beanies") f.target = FollowTarget::Beanies;
-  else if (beanie && name == "centroid") f.target = FollowTarget::Centroid;
-  else if (beanie && name == "platform") f.target = FollowTarget::Platform;
-  else if (!beanie && (name == "cylinder" || name == "cylinder 1")) f.target = FollowTarget::Cylinder;
-  else if (beanie && name.rfind("beanie ", 0) == 0) {
-    const std::string number = name.substr(7);
-    const int n = static_cast<int>(spec.beanie().beanies.size());
-    const bool digits = !number.empty() && number.size() < 6 &&
-                        number.find_first_not_of("0123456789") == std::string::npos;
-    const int i = digits ? std::stoi(number) : 0;
-    if (i < 1 || i > n)
-      s.fail("follow", "follow = \"" + name + "\" in [view] names no beanie (the scene has " +
-                           std::to_string(n) + ": \"beanie 1\" … \"beanie " + std::to_string(n) + "\")");
-    f.target = FollowTarget::Beanie;
-    f.index = i - 1;
-  } else {
-    s.fail("follow", "follow = \"" + name + "\" in [view] is not a subject of " + spec.system +
-                         " scenes (" +
-                         (beanie ? "\"all\", \"beanies\", \"centroid\", \"platform\" or \"beanie N\""
-                                 : "\"all\" or \"cylinder\"") + ")");
-  }
-  return f;
+  if (name == "all") return {};
+  const SystemSections& sys = system(spec);
+  if (sys.follow)
+    if (const std::optional<FollowSpec> f = sys.follow(s, name, spec)) return *f;
+  s.fail("follow", "follow = \"" + name + "\" in [view] is not a subject of " + spec.system + " scenes (" +
+                       (sys.follow_hint.empty() ? "\"all\"" : sys.follow_hint) + ")");
+  return {};
+}
+
+// every frame a registered system draws, in registration order ("world" first)
+std::vector<std::string> allFrames() {
+  std::vector<std::string> out;
+  for (const std::string& name : systemNames())
+    for (const std::string& f : findSystemSections(name)->frames)
+      if (std::find(out.begin(), out.end(), f) == out.end()) out.push_back(f);
+  return out;
 }
 }  // namespace
 
 void readView(Section& top, SceneSpec& spec) {
   Section s = top.table("view");
   ViewSpec& v = spec.view;
-  const std::string frame = s.choice("frame", "world", {"world", "platform", "body"});
+  const std::string frame = s.choice("frame", "world", allFrames());
   // a frame the system's view does not implement is refused, not drawn as the world
   const std::vector<std::string>& frames = system(spec).frames;
   if (std::find(frames.begin(), frames.end(), frame) == frames.end()) {
@@ -150,7 +129,7 @@ void readView(Section& top, SceneSpec& spec) {
     s.fail("frame", "frame = \"" + frame + "\" in [view] is not drawn for " + spec.system +
                         " scenes (their frames: " + list + ")");
   }
-  v.frame = frame == "platform" ? ViewFrame::Platform : frame == "body" ? ViewFrame::Body : ViewFrame::World;
+  v.frame = frame;
   const std::string camera = s.choice("camera", "group", {"group", "fit", "follow", "fixed"});
   v.camera.mode = camera == "follow" ? CameraMode::Follow
                   : camera == "fixed" ? CameraMode::Fixed
@@ -172,7 +151,7 @@ void readView(Section& top, SceneSpec& spec) {
   v.layers.listed = !layers.empty();
   for (const std::string& layer : layers) {
     if (std::find(allowed.begin(), allowed.end(), layer) != allowed.end()) {
-      if (const std::optional<Layer> l = layerNamed(layer)) v.layers.set(*l);
+      v.layers.set(layer);
       continue;
     }
     const std::string hint = suggestKey(layer, allowed);

@@ -2,7 +2,6 @@
 // SceneSpec: a validated scene file, one struct per section. scene::load fills it; sim/
 // models are built from it, viz/ reads its view options, app/ its render settings.
 #include <any>
-#include <bitset>
 #include <optional>
 #include <string>
 #include <vector>
@@ -53,26 +52,15 @@ struct RenderSpec {
 // The typed view options (as MuJoCo's mjvOption / mjvCamera): scene/ validates the strings of
 // a scene file once and fills these; viz/ reads only them.
 
-// frame of trajectories and camera: world, the platform's (beanie) or the body's (vortex)
-enum class ViewFrame { World, Platform, Body };
-
 // which world rectangle is shown; pan and zoom edit only this
 // group: frames the followed subject at every time, zooming smoothly; fit: the whole run, fixed;
 // follow: centred on the subject at a constant zoom; fixed: center and span
 enum class CameraMode { Group, Fit, Follow, Fixed };
-// whom the group and follow cameras keep in view ([view] follow)
-enum class FollowTarget {
-  All,       // every agent: the beanies (and a free or tethered platform), or the cylinder and
-             // the vortices near it
-  Beanies,   // every beanie
-  Beanie,    // one beanie (FollowSpec::index)
-  Centroid,  // the beanies' mean position
-  Platform,  // the platform
-  Cylinder,  // the cylinder
-};
+// whom the group and follow cameras keep in view ([view] follow): "all" (every agent), or a
+// subject the scene's system names (SystemSections::follow reads it)
 struct FollowSpec {
-  FollowTarget target = FollowTarget::All;
-  int index = 0;                     // 0-based beanie of FollowTarget::Beanie
+  std::string target = "all";
+  int index = 0;                     // 0-based agent of a numbered target
 };
 struct CameraSpec {
   CameraMode mode = CameraMode::Group;
@@ -84,25 +72,26 @@ struct CameraSpec {
   double smoothing_sim = 0;          // the same in simulated seconds (set by the loader)
 };
 
-// the layers a view can draw, by system: beanie (platform .. beanie), vortex (flow .. path)
-enum class Layer { Platform, Trail, Ghosts, Beanie, Flow, Streamlines, Trails, Vortices, Body, Path,
-                   Colorbar, Overlay, Count };
-// the Layer a name of [view] layers means ("platform", "trails", ...; nullopt for none)
-std::optional<Layer> layerNamed(const std::string& name);
-
+// the [view] layers listed, by the names the system declares (SystemSections::layers)
 struct LayerSet {
   bool listed = false;               // false: the view draws its system's defaults
-  std::bitset<static_cast<size_t>(Layer::Count)> on;
-  bool has(Layer l) const { return on.test(static_cast<size_t>(l)); }
-  void set(Layer l, bool v = true) {
-    on.set(static_cast<size_t>(l), v);
+  std::vector<std::string> on;
+  bool has(const std::string& name) const {
+    for (const std::string& n : on)
+      if (n == name) return true;
+    return false;
+  }
+  void set(const std::string& name, bool v = true) {
     listed = true;
+    if (v == has(name)) return;
+    if (v) on.push_back(name);
+    else std::erase(on, name);
   }
 };
 
 // [view]: what to draw and how (consumed by viz/)
 struct ViewSpec {
-  ViewFrame frame = ViewFrame::World;
+  std::string frame = "world";       // of trajectories and camera: one of the system's frames
   CameraSpec camera;
   LayerSet layers;
   double trail = 0;                  // s of trail behind each agent; 0 = the whole run

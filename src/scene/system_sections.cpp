@@ -17,7 +17,9 @@ std::deque<SystemSections> builtIn() {
   beanie.layers = {"platform", "trail", "ghosts", "beanie", "overlay"};
   beanie.frames = {"world", "platform"};
   beanie.sweep_metrics = true;
-  beanie.event_kinds = {"force"};
+  beanie.events = beanieEvents();
+  beanie.follow_hint = "\"all\", \"beanies\", \"centroid\", \"platform\" or \"beanie N\"";
+  beanie.follow = readBeanieFollow;
   beanie.read = [](Section& top, SceneSpec& spec) {
     spec.model = sim::BeanieSystemSpec{};
     readBeanieSystem(top, spec);
@@ -27,7 +29,10 @@ std::deque<SystemSections> builtIn() {
   vortex.layers = {"flow", "streamlines", "trails", "vortices", "body", "path", "colorbar", "overlay"};
   vortex.frames = {"world", "body"};
   vortex.default_panel = "snapshot";
-  vortex.event_kinds = {"vortex", "ejection"};
+  vortex.events = vortexEvents();
+  vortex.check_events = checkVortexEvents;
+  vortex.follow_hint = "\"all\" or \"cylinder\"";
+  vortex.follow = readVortexFollow;
   vortex.read = [](Section& top, SceneSpec& spec) {
     spec.model = sim::VortexSystemSpec{};
     readVortexSystem(top, spec);

@@ -4,6 +4,7 @@
 // panels and [sweep]s default to. beanie and vortex are registered here; another system adds
 // its own entry (study::registerSystem does, as part of the system's one registration).
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,20 +15,41 @@ namespace ambient::scene {
 
 class Section;
 
+// one kind of [[event]] a system takes: its name (kind = "..."), its keys besides kind ("t" and
+// the kind's own) and the reader that adds the event at time t (s) to spec.model (throws
+// SceneError, e.g. through Section::fail)
+struct EventKind {
+  std::string name;
+  std::vector<std::string> keys;
+  std::function<void(Section& event, double t, SceneSpec& spec)> read;
+};
+
 struct SystemSections {
   std::string name;                       // [scene] system = name
   std::vector<std::string> layers;        // the [view] layers it draws
   std::vector<std::string> frames = {"world"};  // the [view] frames its views implement
   std::string default_panel = "timeseries";  // a [[figure.panel]]'s kind when none is given
   bool sweep_metrics = false;             // [sweep] metrics are defined for it
-  // the [[event]] kinds it takes ("force"; "vortex", "ejection"); none: [[event]] is refused
-  std::vector<std::string> event_kinds;
+  // the [[event]] kinds it takes; none: [[event]] is refused. check_events (optional) sees the
+  // whole list once every event is read (e.g. a cap on what they add)
+  std::vector<EventKind> events;
+  std::function<void(Section& top, const SceneSpec& spec)> check_events;
+  // [view] follow: the subjects besides "all" the group and follow cameras keep in view, as a
+  // refusal lists them ("\"all\" or \"cylinder\""), and the reader of a name (nullopt: not
+  // one of them; it may refuse a name itself with Section::fail, e.g. a number out of range)
+  std::string follow_hint;
+  std::function<std::optional<FollowSpec>(Section& view, const std::string& name, const SceneSpec& spec)> follow;
   // reads the system's own sections from the top table into spec.model (throws SceneError)
   std::function<void(Section& top, SceneSpec& spec)> read;
   // the keys of its own sections, checked against `read` as the key table's are
   // (scene_keys.h); the built-in systems' are in the key table itself
   std::vector<KeyInfo> keys;
 };
+
+// for event readers: a number the kind requires ("a kind = \"k\" event needs 'key'"), and a
+// time as refusals write it ("2.5 s")
+double requiredEventNumber(Section& event, const std::string& key, Range range, const std::string& kind);
+std::string eventSeconds(double t);
 
 // Adds (or replaces) the entry of `s.name`.
 void registerSystemSections(SystemSections s);

@@ -94,6 +94,10 @@ void Section::known(std::initializer_list<const char*> keys) {
   for (const char* k : keys) lookup(k);
 }
 
+void Section::known(const std::vector<std::string>& keys) {
+  for (const std::string& k : keys) lookup(k);
+}
+
 double Section::toNumber(const std::string& key, const toml::node& node, Range range, double max) const {
   // integers are numbers too; nan and inf are never valid parameters
   double x;

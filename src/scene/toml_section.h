@@ -61,6 +61,7 @@ class Section {
 
   // Declares keys as known without reading them (read elsewhere).
   void known(std::initializer_list<const char*> keys);
+  void known(const std::vector<std::string>& keys);
   // Throws for any key present in the table that no lookup asked for.
   void finish() const;
 

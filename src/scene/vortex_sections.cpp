@@ -3,7 +3,9 @@
 #include <string>
 
 #include "scene/limits.h"
+#include "scene/scene_error.h"
 #include "scene/sections.h"
+#include "scene/system_sections.h"
 
 namespace ambient::scene {
 namespace {
@@ -117,6 +119,56 @@ void readVortexSystem(Section& top, SceneSpec& spec) {
   readVortices(top, vs.body, vs.vortices);
   readEjection(top, vs.ejection);
   readNeighbour(top, vs.body, vs.neighbour);
+}
+
+}  // namespace ambient::scene
+
+namespace ambient::scene {
+
+// [view] follow of vortex scenes: "cylinder" (or "cylinder 1", the only one)
+std::optional<FollowSpec> readVortexFollow(Section&, const std::string& name, const SceneSpec&) {
+  if (name != "cylinder" && name != "cylinder 1") return std::nullopt;
+  FollowSpec f;
+  f.target = "cylinder";
+  return f;
+}
+
+}  // namespace ambient::scene
+
+namespace ambient::scene {
+
+// [[event]] kind = "vortex" (a point vortex put in at t) and kind = "ejection" (a pair ejected
+// at t; Γ and α default to the scene's [ejection] values)
+std::vector<EventKind> vortexEvents() {
+  EventKind drop;
+  drop.name = "vortex";
+  drop.keys = {"t", "x", "y", "gamma"};
+  drop.read = [](Section& e, double t, SceneSpec& spec) {
+    sim::VortexDrop d;
+    d.t = t;
+    d.x = e.number("x", 0, Range::Any, kMaxMagnitude);
+    d.y = e.number("y", 0, Range::Any, kMaxMagnitude);
+    d.gamma = e.number("gamma", 1, Range::Any, kMaxMagnitude);
+    spec.vortex().drops.push_back(d);
+  };
+  EventKind ejection;
+  ejection.name = "ejection";
+  ejection.keys = {"t", "gamma", "alpha"};
+  ejection.read = [](Section& e, double t, SceneSpec& spec) {
+    sim::VortexSystemSpec& vs = spec.vortex();
+    vs.manual_ejections.push_back({t, e.number("gamma", vs.ejection.gamma, Range::Any, kMaxMagnitude),
+                                   e.number("alpha", vs.ejection.alpha, Range::Any, kMaxMagnitude)});
+  };
+  return {drop, ejection};
+}
+
+// the vortices the events add (one a drop, two an ejection) within what a run may add
+void checkVortexEvents(Section& top, const SceneSpec& spec) {
+  const sim::VortexSystemSpec& vs = spec.vortex();
+  const long added = static_cast<long>(vs.drops.size() + 2 * vs.manual_ejections.size());
+  if (added > 2L * kMaxEjections)
+    throw SceneError(top.where("event") + ": the [[event]]s add " + std::to_string(added) +
+                     " vortices, more than the " + std::to_string(2L * kMaxEjections) + " a run may add");
 }
 
 }  // namespace ambient::scene

@@ -49,7 +49,7 @@ void addEnds(PanelPlot& out, const viz::PlotSeries& path, bool& labelled) {
 std::vector<viz::PlotSeries> beaniePaths(const scene::SceneSpec& spec) {
   auto sampler = makeSampler(spec);
   const int n = static_cast<int>(spec.beanie().beanies.size());
-  const bool relative = spec.view.frame == scene::ViewFrame::Platform;
+  const bool relative = spec.view.frame == "platform";
   const int xp = sampler->column("xp"), yp = sampler->column("yp");
   std::vector<viz::PlotSeries> paths(n);
   std::vector<double> row;
@@ -187,10 +187,8 @@ PanelPlot vortexSnapshotPanel(const PanelContext& ctx) {
   // a snapshot shows the flow, not the path markers (unless the scene lists layers)
   scene::LayerSet& layers = spec->view.layers;
   if (!layers.listed)
-    for (scene::Layer l : {scene::Layer::Flow, scene::Layer::Streamlines, scene::Layer::Trails,
-                           scene::Layer::Vortices, scene::Layer::Body})
-      layers.set(l);
-  if (!spec->view.streamlines) layers.set(scene::Layer::Streamlines, false);
+    for (const char* l : {"flow", "streamlines", "trails", "vortices", "body"}) layers.set(l);
+  if (!spec->view.streamlines) layers.set("streamlines", false);
   auto view = std::make_shared<viz::VortexView>(spec->view, spec->vortex().ejection, spec->title,
                                                 spec->render.scale, 1, 1);
   view->setPointScale(0.5f * ctx.px_per_pt);

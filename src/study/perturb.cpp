@@ -30,7 +30,11 @@ std::string tomlNumber(double v) {
   return s;
 }
 
-std::vector<std::string> eventKinds(const scene::SceneSpec& spec) { return systemOf(spec).sections.event_kinds; }
+std::vector<std::string> eventKinds(const scene::SceneSpec& spec) {
+  std::vector<std::string> out;
+  for (const scene::EventKind& k : systemOf(spec).sections.events) out.push_back(k.name);
+  return out;
+}
 
 bool takesEvent(const scene::SceneSpec& spec, const std::string& kind) {
   for (const std::string& k : eventKinds(spec))
@@ -74,8 +78,15 @@ std::string forceEvent(const GrabTarget& target, double t, double duration, doub
          ", fx = " + number(fx) + ", fy = " + number(fy) + "}";
 }
 
-std::string vortexEvent(double t, double x, double y, double gamma) {
-  return "{kind = \"vortex\", t = " + number(t) + ", x = " + number(x) + ", y = " + number(y) +
+bool takesDrop(const scene::SceneSpec& spec) {
+  const std::string& kind = systemOf(spec).perturb.drop;
+  return !kind.empty() && takesEvent(spec, kind);
+}
+
+std::string dropName(const scene::SceneSpec& spec) { return systemOf(spec).perturb.drop_name; }
+
+std::string dropEvent(const scene::SceneSpec& spec, double t, double x, double y, double gamma) {
+  return "{kind = \"" + systemOf(spec).perturb.drop + "\", t = " + number(t) + ", x = " + number(x) + ", y = " + number(y) +
          ", gamma = " + number(gamma) + "}";
 }
 
@@ -91,7 +102,7 @@ Perturbing beaniePerturbing() {
   Perturbing p;
   p.targets = [](const scene::SceneSpec& spec, const RunSample& s) {
     const viz::BeanieSample& b = stateOf<viz::BeanieSample>(s);
-    const bool platform_frame = spec.view.frame == scene::ViewFrame::Platform;
+    const bool platform_frame = spec.view.frame == "platform";
     const Eigen::Vector2d o = platform_frame ? Eigen::Vector2d(0, 0) : b.platform;
     double size = 0;
     for (const sim::BeanieParams& m : spec.beanie().beanies) size = std::max(size, m.a);
@@ -107,7 +118,7 @@ Perturbing beaniePerturbing() {
   };
   p.to_world = [](const scene::SceneSpec& spec, const RunSample& s, double x, double y) {
     const viz::BeanieSample& b = stateOf<viz::BeanieSample>(s);
-    if (spec.view.frame != scene::ViewFrame::Platform) return std::array<double, 2>{x, y};
+    if (spec.view.frame != "platform") return std::array<double, 2>{x, y};
     return std::array<double, 2>{x + b.platform.x(), y + b.platform.y()};
   };
   return p;
@@ -118,9 +129,11 @@ Perturbing vortexPerturbing() {
   Perturbing p;
   p.to_world = [](const scene::SceneSpec& spec, const RunSample& s, double x, double y) {
     const viz::VortexSample& v = stateOf<viz::VortexSample>(s);
-    if (spec.view.frame != scene::ViewFrame::Body) return std::array<double, 2>{x, y};
+    if (spec.view.frame != "body") return std::array<double, 2>{x, y};
     return std::array<double, 2>{x + v.state.centre().real(), y + v.state.centre().imag()};
   };
+  p.drop = "vortex";  // a point vortex put into the fluid
+  p.drop_name = "point vortex";
   p.ejection = [](const scene::SceneSpec& spec) {
     return std::array<double, 2>{spec.vortex().ejection.gamma, spec.vortex().ejection.alpha};
   };

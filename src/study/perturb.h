@@ -28,15 +28,17 @@ struct Perturbing {
   std::function<std::vector<GrabTarget>(const scene::SceneSpec&, const RunSample&)> targets;
   std::function<std::array<double, 2>(const scene::SceneSpec&, const RunSample&, double x, double y)> to_world;
   std::function<std::array<double, 2>(const scene::SceneSpec&)> ejection;  // its Γ (m²/s), α (rad)
+  // the [[event]] kind a click in the picture records at the clicked world point (keys t, x,
+  // y, gamma), and how the front-end names it to its user; "": a click records nothing
+  std::string drop;
+  std::string drop_name;
 };
 
 // the [[event]] kinds a front-end records, and how it names them to its user
 inline const std::string kPushEvent = "force";      // a force on a body over an interval
-inline const std::string kDropEvent = "vortex";     // a point vortex put into the fluid
 inline const std::string kEjectEvent = "ejection";  // a pair ejected
-inline const std::string kDropName = "point vortex";
 
-// the [[event]] kinds spec's system takes ("force", "vortex", "ejection")
+// the [[event]] kinds spec's system takes (SystemSections::events)
 std::vector<std::string> eventKinds(const scene::SceneSpec& spec);
 bool takesEvent(const scene::SceneSpec& spec, const std::string& kind);
 // the targets at a sample in the order they are tried (empty: none), and the one a pointer at
@@ -55,8 +57,11 @@ std::string tomlNumber(double v);
 // the events, as inline tables for `event+=`; times and values are written so that they read
 // back as the same doubles
 std::string forceEvent(const GrabTarget& target, double t, double duration, double fx, double fy);
-std::string vortexEvent(double t, double x, double y, double gamma);
-inline std::string dropEvent(double t, double x, double y, double gamma) { return vortexEvent(t, x, y, gamma); }
+// the system's drop (Perturbing::drop) at (x, y) of the world with strength gamma; takesDrop:
+// whether it has one; dropName: its name for the user
+std::string dropEvent(const scene::SceneSpec& spec, double t, double x, double y, double gamma);
+bool takesDrop(const scene::SceneSpec& spec);
+std::string dropName(const scene::SceneSpec& spec);
 std::string ejectionEvent(double t, double gamma, double alpha);
 
 }  // namespace ambient::study

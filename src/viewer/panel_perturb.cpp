@@ -29,8 +29,8 @@ void drawPerturbPanel(Session& session) {
       ImGui::TextUnformatted("drag a body: a spring pulls it");
       number(session, "stiffness N/m", "perturb.stiffness", p.stiffness, 0.01, 1e4, 0.05f);
     }
-    if (study::takesEvent(spec, study::kDropEvent)) {
-      ImGui::Text("click the fluid: a %s", study::kDropName.c_str());
+    if (study::takesDrop(spec)) {
+      ImGui::Text("click the fluid: a %s", study::dropName(spec).c_str());
       number(session, "strength m^2/s", "perturb.strength", p.strength, 0.001, 100, 0.01f);
       ImGui::SameLine();
       if (ImGui::Button(p.sign > 0 ? "+ ccw" : "- cw")) p.sign = -p.sign;

@@ -28,8 +28,7 @@ void layers(Session& session, const scene::ViewSpec& v, const std::vector<std::s
   // streamlines (view.streamlines) and the colour bar (view.arrow_speed_color), as the views say
   std::vector<std::string> on;
   for (const std::string& name : all) {
-    const auto layer = scene::layerNamed(name);
-    const bool shown = v.layers.listed ? layer && v.layers.has(*layer)
+    const bool shown = v.layers.listed ? v.layers.has(name)
                                        : (name != "ghosts" || v.ghosts > 0) && (name != "streamlines" || v.streamlines) &&
                                              (name != "colorbar" || v.arrow_speed_color);
     if (shown) on.push_back(name);
@@ -82,15 +81,13 @@ void drawViewPanel(Session& session) {
     const scene::SystemSections* system = scene::findSystemSections(session.spec().system);
     const std::vector<std::string> all = system ? system->layers : std::vector<std::string>{};
     const char* modes[] = {"group", "fit", "follow", "fixed"};  // scene::CameraMode order
-    const char* frames[] = {"world", "platform", "body"};    // scene::ViewFrame order
     if (ImGui::Button("Fit (F)")) session.fit();
     ImGui::SameLine();
     combo(session, "camera", "view.camera", modes[static_cast<int>(v.camera.mode)],
           {"group", "fit", "follow", "fixed"});
-    std::vector<std::string> frame_options = {"world"};
-    if (has(all, "platform")) frame_options.push_back("platform");
-    if (has(all, "body")) frame_options.push_back("body");
-    combo(session, "frame", "view.frame", frames[static_cast<int>(v.frame)], frame_options);
+    // the frames the system's views implement (scene/system_sections.h)
+    const std::vector<std::string> frame_options = system ? system->frames : std::vector<std::string>{"world"};
+    combo(session, "frame", "view.frame", v.frame.c_str(), frame_options);
     if (ImGui::TreeNodeEx("layers", ImGuiTreeNodeFlags_DefaultOpen)) {
       layers(session, v, all);
       ImGui::TreePop();

@@ -89,7 +89,7 @@ bool Session::perturbPress() {
       return true;
     }
   }
-  if (study::takesEvent(spec_, study::kDropEvent)) {
+  if (study::takesDrop(spec_)) {
     fluid_press_ = std::array<float, 2>{mouse_x_, mouse_y_};
     return true;
   }
@@ -119,8 +119,8 @@ void Session::perturbRelease() {
     if (!p || !s || std::hypot(mouse_x_ - press[0], mouse_y_ - press[1]) > 4) return;
     const auto w = study::viewToWorld(spec_, *s, (*p)[0], (*p)[1]);
     const double t = playback_->time();
-    if (!recordEvent(study::dropEvent(t, w[0], w[1], perturb_.sign * perturb_.strength)))
-      message_ = study::kDropName + " recorded at t = " + formatNumber(t) + " s";
+    if (!recordEvent(study::dropEvent(spec_, t, w[0], w[1], perturb_.sign * perturb_.strength)))
+      message_ = study::dropName(spec_) + " recorded at t = " + formatNumber(t) + " s";
     return;
   }
   // the drag's intervals, or one frame interval at the pull of the moment when nothing played

@@ -31,7 +31,7 @@ void BeanieExtents::add(const BeanieSample& s) {
 BeanieView::BeanieView(const scene::ViewSpec& view, const sim::BeanieSystemSpec& model,
                        std::string title, double scale, int width, int height)
     : view_(view), title_(std::move(title)), width_(width), height_(height),
-      platform_frame_(view.frame == scene::ViewFrame::Platform),
+      platform_frame_(view.frame == "platform"),
       platform_moves_(model.platform.drive == sim::PlatformDrive::Free ||
                       model.platform.drive == sim::PlatformDrive::Tethered) {
   pt_ = scaleFor(height, scale).px_per_pt;
@@ -44,14 +44,14 @@ BeanieView::BeanieView(const scene::ViewSpec& view, const sim::BeanieSystemSpec&
   if (body_ <= 0) body_ = 1;
 }
 
-bool BeanieView::layer(scene::Layer l) const {
+bool BeanieView::layer(const std::string& l) const {
   // by default every layer, ghosts when there are any
-  if (!view_.layers.listed) return l != scene::Layer::Ghosts || view_.ghosts > 0;
+  if (!view_.layers.listed) return l != "ghosts" || view_.ghosts > 0;
   return view_.layers.has(l);
 }
 
 Color BeanieView::ground() const {
-  return toColor(layer(scene::Layer::Platform) ? view_.platform : view_.background);
+  return toColor(layer("platform") ? view_.platform : view_.background);
 }
 
 void BeanieView::setExtents(const BeanieExtents& extents) {
@@ -85,12 +85,12 @@ Extent BeanieView::subject(const BeaniePlaces& s) const {
   const Eigen::Vector2d o = platformOffset(s.platform);
   const double pad = 1.5 * body_;
   Extent e;
-  const bool all = f.target == scene::FollowTarget::All;
-  if (all || f.target == scene::FollowTarget::Beanies)
+  const bool all = f.target == "all";
+  if (all || f.target == "beanies")
     for (const Eigen::Vector2d& b : s.beanies) e.add(b.x() + o.x(), b.y() + o.y(), pad);
-  if (f.target == scene::FollowTarget::Beanie && f.index < static_cast<int>(s.beanies.size()))
+  if (f.target == "beanie" && f.index < static_cast<int>(s.beanies.size()))
     e.add(s.beanies[f.index].x() + o.x(), s.beanies[f.index].y() + o.y(), pad);
-  if (f.target == scene::FollowTarget::Centroid && !s.beanies.empty()) {
+  if (f.target == "centroid" && !s.beanies.empty()) {
     Eigen::Vector2d c(0, 0);
     for (const Eigen::Vector2d& b : s.beanies) c += b;
     c /= static_cast<double>(s.beanies.size());
@@ -103,8 +103,8 @@ Extent BeanieView::subject(const BeaniePlaces& s) const {
     const double dx = o.x() - 0.5 * (e.xmin + e.xmax), dy = o.y() - 0.5 * (e.ymin + e.ymax);
     if (std::hypot(dx, dy) <= 2.5 * size) e.add(o.x(), o.y(), pad);
   }
-  if (f.target == scene::FollowTarget::Platform) e.add(o.x(), o.y(), pad);
-  if (f.target == scene::FollowTarget::Platform && view_.plate_w > 0) {
+  if (f.target == "platform") e.add(o.x(), o.y(), pad);
+  if (f.target == "platform" && view_.plate_w > 0) {
     e.add(o.x() - 0.5 * view_.plate_w, o.y() - 0.5 * view_.plate_h);
     e.add(o.x() + 0.5 * view_.plate_w, o.y() + 0.5 * view_.plate_h);
   }
@@ -350,18 +350,18 @@ Frame BeanieView::build(const BeanieHistory& h, double t) const {
   Panel p;
   p.viewport = {0, 0, float(width_), float(height_)};
   p.world = camera(t, s);
-  if (layer(scene::Layer::Platform)) drawPlatform(p, s);
-  if (layer(scene::Layer::Trail)) drawTrails(p, h, t);
-  if (layer(scene::Layer::Platform) && platform_moves_) drawPlatformMark(p, s);
-  if (layer(scene::Layer::Ghosts)) drawGhosts(p, h, t);
-  if (layer(scene::Layer::Beanie)) {
+  if (layer("platform")) drawPlatform(p, s);
+  if (layer("trail")) drawTrails(p, h, t);
+  if (layer("platform") && platform_moves_) drawPlatformMark(p, s);
+  if (layer("ghosts")) drawGhosts(p, h, t);
+  if (layer("beanie")) {
     for (size_t i = 0; i < s.beanies.size(); ++i) {
       const Eigen::Vector2d c = toView(s, static_cast<int>(i));
       drawBeanie(p, static_cast<int>(i), c.x(), c.y(), s.beanies[i], 1.0f);
     }
   }
   f.panels.push_back(std::move(p));
-  if (view_.overlay && layer(scene::Layer::Overlay)) fillOverlay(f, s);
+  if (view_.overlay && layer("overlay")) fillOverlay(f, s);
   return f;
 }
 

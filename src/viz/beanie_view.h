@@ -68,7 +68,7 @@ class BeanieView {
   void drawGhosts(Panel& p, const BeanieHistory& h, double t) const;
   void drawBeanie(Panel& p, int i, double x, double y, const sim::BeaniePose& pose, float alpha) const;
   void fillOverlay(Frame& f, const BeanieSample& s) const;
-  bool layer(scene::Layer l) const;
+  bool layer(const std::string& name) const;
   Color ground() const;  // what strokes are drawn over: the plate, or the background
 
   scene::ViewSpec view_;

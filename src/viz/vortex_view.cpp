@@ -22,15 +22,15 @@ void VortexExtents::add(double t, const sim::VortexState& s) {
 VortexView::VortexView(const scene::ViewSpec& view, const sim::EjectionSpec& ejection,
                        std::string title, double scale, int width, int height)
     : view_(view), ejection_(ejection), title_(std::move(title)), width_(width), height_(height),
-      body_frame_(view.frame == scene::ViewFrame::Body) {
+      body_frame_(view.frame == "body") {
   pt_ = scaleFor(height, scale).px_per_pt;
 }
 
-bool VortexView::layer(scene::Layer l) const {
+bool VortexView::layer(const std::string& l) const {
   // by default every layer; streamlines and the colour bar when their options ask
   if (!view_.layers.listed) {
-    if (l == scene::Layer::Streamlines) return view_.streamlines;
-    if (l == scene::Layer::Colorbar) return view_.arrow_speed_color;
+    if (l == "streamlines") return view_.streamlines;
+    if (l == "colorbar") return view_.arrow_speed_color;
     return true;
   }
   return view_.layers.has(l);
@@ -56,7 +56,7 @@ Extent VortexView::subject(const VortexPlaces& at) const {
   const double sx = body_frame_ ? at.cx : 0, sy = body_frame_ ? at.cy : 0;
   Extent e;
   e.add(at.cx - sx, at.cy - sy, 2 * at.radius);
-  if (view_.camera.follow.target == scene::FollowTarget::All && at.near.valid()) {
+  if (view_.camera.follow.target == "all" && at.near.valid()) {
     e.add(at.near.xmin - sx, at.near.ymin - sy, 0.3 * at.radius);
     e.add(at.near.xmax - sx, at.near.ymax - sy, 0.3 * at.radius);
   }
@@ -129,7 +129,7 @@ void VortexView::drawFlow(Panel& p, const sim::VortexState& s) const {
   const auto velocity = [&](std::complex<double> z) { return s.fluidVelocity(z + shift) - U; };
   const auto inside = [&](std::complex<double> z) { return std::abs(z + shift - s.centre()) < 1.04 * R; };
   speed_range_ = addArrowGrid(p.items, p.world, velocity, inside, o);
-  if (layer(scene::Layer::Streamlines)) {
+  if (layer("streamlines")) {
     const auto psi = [&](std::complex<double> z) { return s.streamFunction(z + shift); };
     addContours(p.items, p.world, psi, inside, 240, int(240 / aspect), 24,
                 over(palette::kInk, 0.55f, toColor(view_.background)), 1.1f * pt_);
@@ -246,12 +246,12 @@ void VortexView::drawTarget(Panel& p, const sim::VortexState& s) const {
 void VortexView::drawPanel(Panel& p, const VortexHistory& h, double t) const {
   const sim::VortexState& s = h.at(t)->state;
   const size_t last = h.countUpTo(t);
-  if (layer(scene::Layer::Flow)) drawFlow(p, s);
-  if (layer(scene::Layer::Trails)) drawTrails(p, h, last);
-  if (layer(scene::Layer::Body)) drawBody(p, s);
-  if (layer(scene::Layer::Path)) drawPath(p, h, last, s);
-  if (layer(scene::Layer::Vortices)) drawVortices(p, s);
-  if (layer(scene::Layer::Path)) drawTarget(p, s);  // on top: the set-point may lie under the body
+  if (layer("flow")) drawFlow(p, s);
+  if (layer("trails")) drawTrails(p, h, last);
+  if (layer("body")) drawBody(p, s);
+  if (layer("path")) drawPath(p, h, last, s);
+  if (layer("vortices")) drawVortices(p, s);
+  if (layer("path")) drawTarget(p, s);  // on top: the set-point may lie under the body
 }
 
 Frame VortexView::build(const VortexHistory& history, double t) const {
@@ -265,12 +265,12 @@ Frame VortexView::build(const VortexHistory& history, double t) const {
   p.world = camera(t, s, double(width_) / height_);
   drawPanel(p, history, t);
   f.panels.push_back(std::move(p));
-  if (layer(scene::Layer::Colorbar) && layer(scene::Layer::Flow) && speed_range_.first > 0) {
+  if (layer("colorbar") && layer("flow") && speed_range_.first > 0) {
     const float h = 0.45f * height_, w = 14 * pt_;
     addColorBar(f, {width_ - 90 * pt_, 0.5f * (height_ - h), w, h}, speed_range_.first,
                 speed_range_.second, "|u|", 15 * pt_);
   }
-  if (view_.overlay && layer(scene::Layer::Overlay)) {
+  if (view_.overlay && layer("overlay")) {
     Overlay& o = f.overlay;
     o.visible = true;
     o.title = title_.empty() ? "ambient" : title_;

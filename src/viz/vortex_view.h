@@ -59,7 +59,7 @@ class VortexView {
   std::pair<double, double> speedRange() const { return speed_range_; }
 
  private:
-  bool layer(scene::Layer l) const;
+  bool layer(const std::string& name) const;
   void drawFlow(Panel& p, const sim::VortexState& s) const;
   void drawTrails(Panel& p, const VortexHistory& h, size_t last) const;
   void drawVortices(Panel& p, const sim::VortexState& s) const;

@@ -42,7 +42,7 @@ scene::SceneSpec agentsOnly(const std::string& path) {
                                                   "render.height=" + std::to_string(kHeight),
                                                   "view.overlay=false", "view.background=\"#ffffff\""});
   spec.view.layers = {};
-  spec.view.layers.set(spec.system == "beanie" ? scene::Layer::Beanie : scene::Layer::Body);
+  spec.view.layers.set(spec.system == "beanie" ? "beanie" : "body");
   return spec;
 }
 

@@ -105,7 +105,7 @@ TEST_F(SceneLoadTest, ExampleSceneHasItsValues) {
   EXPECT_EQ(s.render.width, 1280);
   EXPECT_EQ(s.render.height, 720);
   EXPECT_DOUBLE_EQ(s.render.duration, 12.0);
-  EXPECT_EQ(s.view.frame, scene::ViewFrame::World);
+  EXPECT_EQ(s.view.frame, "world");
   EXPECT_FALSE(s.sweep.present);
   EXPECT_TRUE(s.overrides.empty());
 }
@@ -155,16 +155,16 @@ TEST_F(SceneLoadTest, AllBeanieSectionsAreRead) {
   EXPECT_EQ(s.render.preset, "medium");
   EXPECT_EQ(s.render.msaa, 4);
   EXPECT_EQ(s.render.png, scene::PngLevel::Small);
-  EXPECT_EQ(s.view.frame, scene::ViewFrame::Platform);
+  EXPECT_EQ(s.view.frame, "platform");
   EXPECT_EQ(s.view.camera.mode, scene::CameraMode::Fixed);
   EXPECT_DOUBLE_EQ(s.view.camera.center_x, 1.5);
   EXPECT_DOUBLE_EQ(s.view.camera.center_y, -0.5);
   EXPECT_DOUBLE_EQ(s.view.camera.span, 8.0);
   EXPECT_TRUE(s.view.layers.listed);
-  EXPECT_TRUE(s.view.layers.has(scene::Layer::Platform));
-  EXPECT_TRUE(s.view.layers.has(scene::Layer::Beanie));
-  EXPECT_FALSE(s.view.layers.has(scene::Layer::Trail));
-  EXPECT_EQ(s.view.layers.on.count(), 2u);
+  EXPECT_TRUE(s.view.layers.has("platform"));
+  EXPECT_TRUE(s.view.layers.has("beanie"));
+  EXPECT_FALSE(s.view.layers.has("trail"));
+  EXPECT_EQ(s.view.layers.on.size(), 2u);
   EXPECT_EQ(s.view.ghosts, 3);
   EXPECT_FALSE(s.view.overlay);
   EXPECT_FLOAT_EQ(s.view.background.r, 0.0f);
@@ -265,8 +265,8 @@ TEST_F(SceneLoadTest, SetOverridesOtherTypes) {
   EXPECT_TRUE(s.view.overlay);
   EXPECT_DOUBLE_EQ(s.view.camera.center_x, 4.0);
   EXPECT_DOUBLE_EQ(s.view.camera.center_y, 5.5);
-  EXPECT_TRUE(s.view.layers.has(scene::Layer::Trail));
-  EXPECT_EQ(s.view.layers.on.count(), 1u);
+  EXPECT_TRUE(s.view.layers.has("trail"));
+  EXPECT_EQ(s.view.layers.on.size(), 1u);
   EXPECT_DOUBLE_EQ(s.simulate.t_end, 3.0);
   EXPECT_EQ(s.view.labels.at(1), "right");
 }
