@@ -17,9 +17,9 @@ function(ambient_test_folder folder label)
   endforeach()
 endfunction()
 
-ambient_test_folder(unit unit ambient_viz ambient_scene ambient_sim ambient_image)
-ambient_test_folder(render render ambient_render ambient_vector ambient_viz ambient_image ambient_imgui_gl3)
-ambient_test_folder(vector vector ambient_vector ambient_viz ambient_image)
+ambient_test_folder(unit unit ambient_systems ambient_viz ambient_scene ambient_sim ambient_image)
+ambient_test_folder(render render ambient_systems ambient_render ambient_vector ambient_viz ambient_image ambient_imgui_gl3)
+ambient_test_folder(vector vector ambient_systems ambient_vector ambient_viz ambient_image)
 # the study layer without the CLI: systems, animations, the pipeline, the bench stages
 ambient_test_folder(study study ambient_bench ambient_study ambient_image)
 ambient_test_folder(video video ambient_bench ambient_output ambient_image PkgConfig::LIBAV)

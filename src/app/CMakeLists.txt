@@ -4,6 +4,6 @@ add_executable(ambient ${app_sources})
 ambient_warnings(ambient)
 target_include_directories(ambient PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(ambient PRIVATE AMBIENT_VERSION="${PROJECT_VERSION}")
-target_link_libraries(ambient PRIVATE ambient_web ambient_window ambient_viewer ambient_bench ambient_study ambient_output ambient_render ambient_vector ambient_viz ambient_scene
+target_link_libraries(ambient PRIVATE ambient_web ambient_window ambient_viewer ambient_bench ambient_systems ambient_study ambient_output ambient_render ambient_vector ambient_viz ambient_scene
                       ambient_image ambient_sim CLI11::CLI11 Threads::Threads)
 set_target_properties(ambient PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

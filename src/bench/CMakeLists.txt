@@ -1,4 +1,4 @@
 # the benchmarks (`ambient bench`): timings printed, never part of the tests
 ambient_layer(ambient_bench)
-target_link_libraries(ambient_bench PUBLIC ambient_study ambient_output ambient_render ambient_viz
+target_link_libraries(ambient_bench PUBLIC ambient_systems ambient_study ambient_output ambient_render ambient_viz
                       ambient_scene ambient_sim PRIVATE PkgConfig::LIBAV)

@@ -29,7 +29,7 @@
 #include "study/errors.h"
 #include "study/pipeline.h"
 #include "study/system.h"
-#include "viz/vortex_view.h"
+#include "systems/vortex/vortex_view.h"
 
 extern char** environ;
 

@@ -21,7 +21,7 @@ void readScene(Section& top, SceneSpec& spec) {
   if (!s.present()) throw SceneError(top.where("scene") + ": missing [scene] section (with " + list + ")");
   spec.title = s.text("title", "");
   s.known({"description"});
-  spec.system = s.choice("system", "beanie", names);
+  spec.system = s.choice("system", names.empty() ? "" : names.front(), names);  // the first registered by default
   s.finish();
   system(spec).read(top, spec);
   readSimulate(top, spec);

@@ -11,18 +11,10 @@
 namespace ambient::scene {
 
 struct SystemSections;
-struct EventKind;
 
 void readScene(Section& top, SceneSpec& spec);
 // the registered entry of spec.system (readScene validated the name)
 const SystemSections& system(const SceneSpec& spec);
-void readBeanieSystem(Section& top, SceneSpec& spec);
-void readVortexSystem(Section& top, SceneSpec& spec);
-std::optional<FollowSpec> readBeanieFollow(Section& s, const std::string& name, const SceneSpec& spec);
-std::optional<FollowSpec> readVortexFollow(Section& s, const std::string& name, const SceneSpec& spec);
-std::vector<EventKind> beanieEvents();
-std::vector<EventKind> vortexEvents();
-void checkVortexEvents(Section& top, const SceneSpec& spec);
 void readSimulate(Section& top, SceneSpec& spec);
 void readEvents(Section& top, SceneSpec& spec);  // after readSimulate (times are checked)
 void readRender(Section& top, SceneSpec& spec);

@@ -1,7 +1,6 @@
-// The registry of systems scene/ can read; the built-in beanie and vortex entries first.
+// The registry of systems scene/ can read (each system registers itself, src/systems/).
 #include "scene/system_sections.h"
 
-#include <deque>
 #include <utility>
 
 #include "scene/named_registry.h"
@@ -11,44 +10,10 @@
 namespace ambient::scene {
 namespace {
 
-std::deque<SystemSections> builtIn() {
-  SystemSections beanie;
-  beanie.name = "beanie";
-  beanie.layers = {"platform", "trail", "ghosts", "beanie", "overlay"};
-  beanie.frames = {"world", "platform"};
-  beanie.sweep_metrics = true;
-  beanie.events = beanieEvents();
-  beanie.follow_hint = "\"all\", \"beanies\", \"centroid\", \"platform\" or \"beanie N\"";
-  beanie.follow = readBeanieFollow;
-  beanie.read = [](Section& top, SceneSpec& spec) {
-    spec.model = sim::BeanieSystemSpec{};
-    readBeanieSystem(top, spec);
-  };
-  SystemSections vortex;
-  vortex.name = "vortex";
-  vortex.layers = {"flow", "streamlines", "trails", "vortices", "body", "path", "colorbar", "overlay"};
-  vortex.frames = {"world", "body"};
-  vortex.default_panel = "snapshot";
-  vortex.events = vortexEvents();
-  vortex.check_events = checkVortexEvents;
-  vortex.follow_hint = "\"all\" or \"cylinder\"";
-  vortex.follow = readVortexFollow;
-  vortex.read = [](Section& top, SceneSpec& spec) {
-    spec.model = sim::VortexSystemSpec{};
-    readVortexSystem(top, spec);
-  };
-  return {beanie, vortex};
-}
-
 // the entries, guarded (sweeps and figures load scenes on several threads); an entry handed
 // out is never changed, a replacement is a new one
 NamedRegistry<SystemSections>& registry() {
   static NamedRegistry<SystemSections> r;
-  static const bool filled = [] {
-    for (SystemSections& s : builtIn()) r.add(s.name, s);
-    return true;
-  }();
-  (void)filled;
   return r;
 }
 

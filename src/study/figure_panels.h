@@ -56,6 +56,14 @@ viz::PlotAxes panelAxes(const scene::PanelSpec& panel);
 // "platform.omega" -> "ω", "beanie.2.phi" -> "φ": how a key reads in a legend or caption
 std::string prettyKey(const std::string& key);
 
+// the parts of paths panels (figure_paths.cpp): intervals per path, a one-point marker series,
+// start (white, ringed) and end (ink) markers of a path (the first pair gets legend entries),
+// equal-aspect axes
+constexpr long kPathSamples = 2000;
+viz::PlotSeries marker(double x, double y, viz::Color c, float radius_pt);
+void addEnds(PanelPlot& out, const viz::PlotSeries& path, bool& labelled);
+PanelPlot pathsAxes(const scene::PanelSpec& panel);
+
 // A sweep plot (sweep panels, the sweep animation): the metric against spec.sweep's parameter.
 struct SweepPlotContext {
   const scene::SceneSpec& spec;             // sweep values, colours

@@ -36,4 +36,9 @@ bool setsInitialState(const scene::SceneSpec& spec, const std::string& key);
 // the column a live plot shows first (a name of sampleColumns; "" = the first after t)
 std::string defaultPlotColumn(const scene::SceneSpec& spec);
 
+// appends one number with its unit and limits from the validator's key table (scene_keys.h,
+// the registered systems' keys included); the widget's range follows the limit
+void addParameter(std::vector<Parameter>& out, const std::string& group, const std::string& key,
+                  const std::string& label, double value, double speed = 0.01);
+
 }  // namespace ambient::study

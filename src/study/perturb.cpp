@@ -1,23 +1,16 @@
-// Perturbations as [[event]]s (perturb.h): the generic part, and the built-in systems' targets.
+// Perturbations as [[event]]s (perturb.h), of any system through its Perturbing part.
 #include "study/perturb.h"
 
 #include <charconv>
 #include <cmath>
 
 #include "scene/system_sections.h"
-#include "study/builtin_systems.h"
-#include "study/builtin_traits.h"
 #include "study/system.h"
 
 namespace ambient::study {
 namespace {
 
 std::string number(double v) { return tomlNumber(v); }
-
-template <class Sample>
-const Sample& stateOf(const RunSample& s) {
-  return *static_cast<const Sample*>(s.state.get());
-}
 
 }  // namespace
 
@@ -92,52 +85,6 @@ std::string dropEvent(const scene::SceneSpec& spec, double t, double x, double y
 
 std::string ejectionEvent(double t, double gamma, double alpha) {
   return "{kind = \"ejection\", t = " + number(t) + ", gamma = " + number(gamma) + ", alpha = " + number(alpha) + "}";
-}
-
-// --- the built-in systems
-
-Perturbing beaniePerturbing() {
-  // the beanies (grabbed within their size), and the platform anywhere else when it is free
-  // to move; the platform frame of the view is the world shifted by the platform's position
-  Perturbing p;
-  p.targets = [](const scene::SceneSpec& spec, const RunSample& s) {
-    const viz::BeanieSample& b = stateOf<viz::BeanieSample>(s);
-    const bool platform_frame = spec.view.frame == "platform";
-    const Eigen::Vector2d o = platform_frame ? Eigen::Vector2d(0, 0) : b.platform;
-    double size = 0;
-    for (const sim::BeanieParams& m : spec.beanie().beanies) size = std::max(size, m.a);
-    if (size <= 0) size = 1;
-    std::vector<GrabTarget> out;
-    for (size_t i = 0; i < b.beanies.size(); ++i)
-      out.push_back({"beanie " + std::to_string(i + 1), "target = \"beanie\", beanie = " + std::to_string(i + 1),
-                     o.x() + b.beanies[i].x, o.y() + b.beanies[i].y, 1.2 * size});
-    const sim::PlatformDrive d = spec.beanie().platform.drive;
-    if (d == sim::PlatformDrive::Free || d == sim::PlatformDrive::Tethered)
-      out.push_back({"platform", "target = \"platform\"", o.x(), o.y(), 0});
-    return out;
-  };
-  p.to_world = [](const scene::SceneSpec& spec, const RunSample& s, double x, double y) {
-    const viz::BeanieSample& b = stateOf<viz::BeanieSample>(s);
-    if (spec.view.frame != "platform") return std::array<double, 2>{x, y};
-    return std::array<double, 2>{x + b.platform.x(), y + b.platform.y()};
-  };
-  return p;
-}
-
-Perturbing vortexPerturbing() {
-  // nothing to grab; the body frame of the view translates with the body
-  Perturbing p;
-  p.to_world = [](const scene::SceneSpec& spec, const RunSample& s, double x, double y) {
-    const viz::VortexSample& v = stateOf<viz::VortexSample>(s);
-    if (spec.view.frame != "body") return std::array<double, 2>{x, y};
-    return std::array<double, 2>{x + v.state.centre().real(), y + v.state.centre().imag()};
-  };
-  p.drop = "vortex";  // a point vortex put into the fluid
-  p.drop_name = "point vortex";
-  p.ejection = [](const scene::SceneSpec& spec) {
-    return std::array<double, 2>{spec.vortex().ejection.gamma, spec.vortex().ejection.alpha};
-  };
-  return p;
 }
 
 }  // namespace ambient::study

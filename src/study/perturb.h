@@ -34,6 +34,12 @@ struct Perturbing {
   std::string drop_name;
 };
 
+// the system's own sample behind a RunSample (stepped_run.h), for its Perturbing functions
+template <class Sample>
+const Sample& stateOf(const RunSample& s) {
+  return *static_cast<const Sample*>(s.state.get());
+}
+
 // the [[event]] kinds a front-end records, and how it names them to its user
 inline const std::string kPushEvent = "force";      // a force on a body over an interval
 inline const std::string kEjectEvent = "ejection";  // a pair ejected

@@ -1,61 +1,18 @@
-// The registry of systems, with the built-in beanie and vortex entries.
+// The registry of systems (each registers itself, src/systems/<name>/).
 #include "study/system.h"
 
-#include <deque>
 #include <utility>
 
 #include "scene/named_registry.h"
-#include "study/builtin_systems.h"
 #include "study/errors.h"
 
 namespace ambient::study {
 namespace {
 
-SystemEntry entryFor(const std::string& name) {
-  SystemEntry e;
-  e.sections = *scene::findSystemSections(name);  // scene/ registered its reading
-  return e;
-}
-
-std::deque<SystemEntry> builtIn() {
-  SystemEntry beanie = entryFor("beanie");
-  beanie.run = makeBeanieRun;
-  beanie.sampler = makeBeanieSampler;
-  beanie.animation = makeBeanieAnimation;
-  beanie.stepped = makeBeanieSteppedRun;
-  beanie.pictures = makeBeaniePictures;
-  beanie.parameters = beanieParameters;
-  beanie.choices = beanieChoices;
-  beanie.start_keys = beanieStartKeys();
-  beanie.plot_column = "xi1";  // the first beanie's forward speed
-  beanie.perturb = beaniePerturbing();
-  beanie.paths_panel = beaniePathsPanel;
-  beanie.metric_columns = beanieMetricColumns;
-  beanie.metric = evaluateBeanieMetric;
-  SystemEntry vortex = entryFor("vortex");
-  vortex.run = makeVortexRun;
-  vortex.sampler = makeVortexSampler;
-  vortex.animation = makeVortexAnimation;
-  vortex.stepped = makeVortexSteppedRun;
-  vortex.pictures = makeVortexPictures;
-  vortex.parameters = vortexParameters;
-  vortex.start_keys = vortexStartKeys();
-  vortex.plot_column = "u";  // the body's speed
-  vortex.perturb = vortexPerturbing();
-  vortex.paths_panel = vortexPathsPanel;
-  vortex.snapshot_panel = vortexSnapshotPanel;
-  return {beanie, vortex};
-}
-
 // guarded: sweeps and figures run systems on several threads; an entry handed out is never
 // changed, a replacement is a new one (scene/named_registry.h)
 scene::NamedRegistry<SystemEntry>& registry() {
   static scene::NamedRegistry<SystemEntry> r;
-  static const bool filled = [] {
-    for (SystemEntry& e : builtIn()) r.add(e.sections.name, e);
-    return true;
-  }();
-  (void)filled;
   return r;
 }
 

@@ -11,9 +11,9 @@ function(ambient_fuzz name source)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
 endfunction()
 
-ambient_fuzz(scene scene_fuzz.cpp ambient_scene)
+ambient_fuzz(scene scene_fuzz.cpp ambient_systems ambient_scene)
 ambient_fuzz(png png_fuzz.cpp ambient_image)
-ambient_fuzz(scene_events scene_events_fuzz.cpp ambient_scene ambient_sim)
+ambient_fuzz(scene_events scene_events_fuzz.cpp ambient_systems ambient_scene ambient_sim)
 # the parser alone (no session, no network): its one source file
 ambient_fuzz(serve_messages serve_messages_fuzz.cpp)
 target_sources(fuzz_serve_messages PRIVATE ${PROJECT_SOURCE_DIR}/src/web/messages.cpp)

@@ -1,5 +1,5 @@
 // Arrow grids, marching-squares contours and colour bars for flow fields.
-#include "viz/flow_field.h"
+#include "systems/vortex/flow_field.h"
 
 #include <algorithm>
 #include <cmath>

@@ -2,6 +2,7 @@
 #include "scene/limits.h"
 #include "scene/sections.h"
 #include "scene/system_sections.h"
+#include "systems/beanie/beanie_parts.h"
 
 namespace ambient::scene {
 namespace {

@@ -1,8 +1,12 @@
-// The sampler's columns and rows of the built-in systems (builtin_traits.h): one definition,
-// used by `ambient simulate`, the figures' time series and the viewer's diagnostics alike.
+// The beanie sampler: its columns and rows (one definition, used by `ambient simulate`, the
+// figures' time series and the viewer's diagnostics alike).
 #include <cmath>
+#include <memory>
 
-#include "study/builtin_traits.h"
+#include "study/errors.h"
+#include "study/run_sampler.h"
+#include "systems/beanie/beanie_parts.h"
+#include "systems/beanie/beanie_traits.h"
 
 namespace ambient::study {
 
@@ -33,14 +37,34 @@ void beanieRow(const viz::BeanieSample& s, std::vector<double>& row) {
   }
 }
 
-std::vector<std::string> vortexColumns() {
-  return {"t", "xc", "yc", "u", "v", "n_vortices", "energy", "Lx", "Ly", "min_gap"};
-}
+namespace {
 
-void vortexRow(double t, const sim::VortexState& s, std::vector<double>& row) {
-  const sim::VortexDiagnostics d = s.diagnostics();
-  const auto c = s.centre();
-  row = {t, c.real(), c.imag(), d.u, d.v, double(d.n_vortices), d.energy, d.Lx, d.Ly, d.min_gap};
+class BeanieSampler : public RunSampler {
+ public:
+  explicit BeanieSampler(const scene::SceneSpec& spec)
+      : path_(spec.path), run_(spec.beanie(), spec.simulate.integrator()), n_(int(spec.beanie().beanies.size())),
+        columns_(beanieColumns(n_)) {}
+  const std::vector<std::string>& columns() const override { return columns_; }
+  int agents() const override { return n_; }
+
+  void sample(double t, std::vector<double>& row) override {
+    // exact sample times by dense output, never "the nearest step"
+    if (!run_.advanceTo(t))
+      throw SimulationError("simulation of " + path_ + " failed: " + run_.status().message);
+    beanieRow(BeanieTraits::sample(run_), row);
+  }
+
+ private:
+  std::string path_;
+  sim::BeanieRun run_;
+  int n_;
+  std::vector<std::string> columns_;
+};
+
+}  // namespace
+
+std::unique_ptr<RunSampler> makeBeanieSampler(const scene::SceneSpec& spec) {
+  return std::make_unique<BeanieSampler>(spec);
 }
 
 }  // namespace ambient::study

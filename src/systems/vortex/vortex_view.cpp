@@ -1,10 +1,10 @@
 // Cylinder + point vortices: flow field, trails, vortices, body, path.
-#include "viz/vortex_view.h"
+#include "systems/vortex/vortex_view.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "viz/flow_field.h"
+#include "systems/vortex/flow_field.h"
 #include "viz/shapes.h"
 #include "viz/style.h"
 

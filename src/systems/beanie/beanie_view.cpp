@@ -1,5 +1,5 @@
 // Beanies on a platform: plate, trails, ghosts, bodies, overlay.
-#include "viz/beanie_view.h"
+#include "systems/beanie/beanie_view.h"
 
 #include <algorithm>
 #include <cmath>

@@ -6,6 +6,7 @@
 #include "scene/scene_error.h"
 #include "scene/sections.h"
 #include "scene/system_sections.h"
+#include "systems/vortex/vortex_parts.h"
 
 namespace ambient::scene {
 namespace {
