@@ -42,7 +42,7 @@ void readPanel(Section& s, const SceneSpec& spec, PanelSpec& p) {
   if (!p.t.empty() && !(p.t[0] < p.t[1])) s.fail("t", "'t' must be [t0, t1] with t0 < t1");
   p.at = s.number("at", -1, Range::Any, kMaxSeconds);
   const std::string y = s.choice("y", "", {"", "xi_mean", "theta_inf", "dtheta"});
-  if (y.empty()) p.y = spec.sweep.metric == SweepMetric::AsymptoticHeadings ? SweepY::ThetaInf : SweepY::XiMean;
+  if (y.empty()) p.y = spec.sweep.metric == "asymptotic_headings" ? SweepY::ThetaInf : SweepY::XiMean;
   else p.y = y == "theta_inf" ? SweepY::ThetaInf : y == "dtheta" ? SweepY::DTheta : SweepY::XiMean;
   p.x = s.choice("x", "", {"", "M/m"}) == "M/m" ? SweepX::MassRatio : SweepX::Parameter;
   s.finish();

@@ -6,7 +6,6 @@
 #include <string>
 #include <vector>
 
-#include "sim/beanie_metrics.h"
 #include "sim/beanie_system.h"
 #include "sim/integrator.h"
 #include "sim/vortex_system.h"
@@ -109,20 +108,19 @@ struct ViewSpec {
   bool streamlines = false;
 };
 
-enum class SweepMetric { MeanForwardSpeed, AsymptoticHeadings };
-
 // [sweep]: a batch of runs over one parameter
 struct SweepSpec {
   bool present = false;
   std::string parameter;             // any scene key, e.g. "platform.omega", "beanie.2.phi"
   std::string parameter_where;       // file:line:col of the parameter, for error messages
   std::vector<double> values;
-  bool drive_frequency = false;      // the parameter is platform.omega (ω_nat, ω_mod apply)
-  SweepMetric metric = SweepMetric::MeanForwardSpeed;
+  bool drive_frequency = false;      // the parameter is the system's drive frequency (its
+                                     // finish_sweep says; ω_nat, ω_mod apply)
+  std::string metric = "mean_forward_speed";  // one of the system's SystemSections::sweep_metrics
   double T = 400;                    // mean_forward_speed: end time, s
   int periods = 3;                   // drive periods averaged before T
-  sim::SpeedFrame frame = sim::SpeedFrame::Platform;  // of the forward speed
-  int beanie = 1;                    // 1-based
+  std::string frame = "platform";    // of the forward speed: "platform" or "world"
+  int beanie = 1;                    // 1-based agent the metric measures
   double tol = 1e-6;                 // asymptotic_headings: convergence tolerance
   double t_max = 5000;               // cap, s
 };

@@ -1,4 +1,5 @@
 // [sweep]: one parameter stepped over values, a metric per point (thesis Figs 3.5, 3.6, 4.3).
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -31,6 +32,15 @@ std::vector<double> spaced(Section& s, const std::string& key, bool log) {
   return out;
 }
 
+// every registered system's metrics, in registration order
+std::vector<std::string> allMetrics() {
+  std::vector<std::string> out;
+  for (const std::string& name : systemNames())
+    for (const std::string& m : findSystemSections(name)->sweep_metrics)
+      if (std::find(out.begin(), out.end(), m) == out.end()) out.push_back(m);
+  return out;
+}
+
 }  // namespace
 
 void readSweep(Section& top, SceneSpec& spec) {
@@ -52,23 +62,25 @@ void readSweep(Section& top, SceneSpec& spec) {
   else w.values = s.numbers("values", 1);
   if (w.values.size() > kMaxSweepPoints) s.fail("values", tooManyPoints("values", double(w.values.size())));
 
-  // the metric and its options
-  w.drive_frequency = w.parameter == "platform.omega";
-  w.metric = s.choice("metric", "mean_forward_speed", {"mean_forward_speed", "asymptotic_headings"}) ==
-                     "asymptotic_headings"
-                 ? SweepMetric::AsymptoticHeadings
-                 : SweepMetric::MeanForwardSpeed;
+  // the metric (one the system measures) and its options
+  const SystemSections& sys = system(spec);
+  const std::vector<std::string>& mine = sys.sweep_metrics;
+  w.metric = s.choice("metric", mine.empty() ? "mean_forward_speed" : mine.front(), allMetrics());
   w.T = s.number("T", w.T, Range::Positive, kMaxSeconds);
   w.periods = s.integer("periods", w.periods, 1, 100000);
-  w.frame = s.choice("frame", "platform", {"platform", "world"}) == "world" ? sim::SpeedFrame::World
-                                                                             : sim::SpeedFrame::Platform;
-  const bool metrics = system(spec).sweep_metrics;
-  const int n = metrics ? static_cast<int>(spec.beanie().beanies.size()) : 1;
+  w.frame = s.choice("frame", "platform", {"platform", "world"});
+  const int n = sys.sweep_agents ? sys.sweep_agents(spec) : 1;
   w.beanie = s.integer("beanie", w.beanie, 1, std::max(1, n));
   w.tol = s.number("tol", w.tol, Range::Positive, kMaxMagnitude);
   w.t_max = s.number("t_max", w.t_max, Range::Positive, kMaxSeconds);
-  if (!metrics)
-    s.fail("metric", "[sweep] metrics are defined for beanie scenes only");
+  if (mine.empty()) s.fail("metric", "[sweep] metrics are not defined for " + spec.system + " scenes");
+  if (std::find(mine.begin(), mine.end(), w.metric) == mine.end()) {
+    std::string list;
+    for (const std::string& m : mine) list += (list.empty() ? "" : ", ") + m;
+    s.fail("metric", "metric = \"" + w.metric + "\" in [sweep] is not measured in " + spec.system +
+                         " scenes (their metrics: " + list + ")");
+  }
+  if (sys.finish_sweep) sys.finish_sweep(spec);
   s.finish();
 }
 

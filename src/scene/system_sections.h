@@ -29,7 +29,11 @@ struct SystemSections {
   std::vector<std::string> layers;        // the [view] layers it draws
   std::vector<std::string> frames = {"world"};  // the [view] frames its views implement
   std::string default_panel = "timeseries";  // a [[figure.panel]]'s kind when none is given
-  bool sweep_metrics = false;             // [sweep] metrics are defined for it
+  // [sweep]: the metrics it measures (the first is the default; none: [sweep] is refused), how
+  // many agents 'beanie' may pick (none: 1), and what it adds once [sweep] is read
+  std::vector<std::string> sweep_metrics;
+  std::function<int(const SceneSpec& spec)> sweep_agents;
+  std::function<void(SceneSpec& spec)> finish_sweep;
   // the [[event]] kinds it takes; none: [[event]] is refused. check_events (optional) sees the
   // whole list once every event is read (e.g. a cap on what they add)
   std::vector<EventKind> events;

@@ -60,7 +60,7 @@ std::string caption(const scene::SweepSpec& sweep, double value) {
 
 scene::PanelSpec sweepCurvePanel(const scene::SceneSpec& spec) {
   scene::PanelSpec p;
-  const bool speed = spec.sweep.metric == scene::SweepMetric::MeanForwardSpeed;
+  const bool speed = spec.sweep.metric == "mean_forward_speed";
   p.kind = scene::PanelKind::Sweep;
   p.y = speed ? scene::SweepY::XiMean : scene::SweepY::ThetaInf;
   p.title = speed ? "mean forward speed" : "asymptotic headings";

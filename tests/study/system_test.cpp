@@ -25,9 +25,9 @@ TEST(SystemRegistry, EachSceneReachesItsOwnSystem) {
   EXPECT_NO_THROW(study::systemOf(vortex).sampler(vortex)->column("min_gap"));
   EXPECT_NO_THROW(study::systemOf(beanie).sampler(beanie)->column("J_RW1"));
   EXPECT_THROW(study::systemOf(vortex).sampler(vortex)->column("J_RW1"), study::UsageError);
-  // metrics belong to the beanie system only
+  // each system measures its own sweep metrics (the vortex one: vortex_metric_test.cpp)
   EXPECT_TRUE(study::systemOf(beanie).metric);
-  EXPECT_FALSE(study::systemOf(vortex).metric);
+  EXPECT_TRUE(study::systemOf(vortex).metric);
 }
 
 class SystemSceneTest : public testing::TempDirTest {};

@@ -58,7 +58,7 @@ PanelPlot beaniePathsPanel(const PanelContext& ctx, const std::vector<PanelRun>&
 }
 
 std::vector<std::string> beanieMetricColumns(const scene::SceneSpec& spec) {
-  if (spec.sweep.metric == scene::SweepMetric::MeanForwardSpeed) return {"xi_mean", "T"};
+  if (spec.sweep.metric == "mean_forward_speed") return {"xi_mean", "T"};
   std::vector<std::string> cols;
   for (size_t i = 0; i < spec.beanie().beanies.size(); ++i)
     cols.push_back("theta" + std::to_string(i + 1) + "_inf");
@@ -69,9 +69,9 @@ std::vector<std::string> beanieMetricColumns(const scene::SceneSpec& spec) {
 std::vector<double> evaluateBeanieMetric(const scene::SceneSpec& spec) {
   const scene::SweepSpec& w = spec.sweep;
   const sim::IntegratorOptions opts = spec.simulate.integrator();
-  if (w.metric == scene::SweepMetric::MeanForwardSpeed) {
-    const sim::ForwardSpeedResult r =
-        sim::meanForwardSpeed(spec.beanie(), opts, w.T, w.periods, w.frame, w.beanie - 1);
+  if (w.metric == "mean_forward_speed") {
+    const sim::SpeedFrame frame = w.frame == "world" ? sim::SpeedFrame::World : sim::SpeedFrame::Platform;
+    const sim::ForwardSpeedResult r = sim::meanForwardSpeed(spec.beanie(), opts, w.T, w.periods, frame, w.beanie - 1);
     if (!r.ok) throw SimulationError(spec.path + ": " + r.error);
     return {r.xi_mean, r.T};
   }

@@ -12,7 +12,10 @@ void registerBeanie() {
   s.name = "beanie";
   s.layers = {"platform", "trail", "ghosts", "beanie", "overlay"};
   s.frames = {"world", "platform"};
-  s.sweep_metrics = true;
+  s.sweep_metrics = {"mean_forward_speed", "asymptotic_headings"};
+  s.sweep_agents = [](const scene::SceneSpec& spec) { return static_cast<int>(spec.beanie().beanies.size()); };
+  // a sweep of the platform's drive frequency marks ω_nat and ω_mod (Fig 3.5)
+  s.finish_sweep = [](scene::SceneSpec& spec) { spec.sweep.drive_frequency = spec.sweep.parameter == "platform.omega"; };
   s.events = scene::beanieEvents();
   s.follow_hint = "\"all\", \"beanies\", \"centroid\", \"platform\" or \"beanie N\"";
   s.follow = scene::readBeanieFollow;

@@ -29,4 +29,8 @@ std::vector<std::pair<std::string, std::string>> vortexStartKeys();
 Perturbing vortexPerturbing();
 PanelPlot vortexPathsPanel(const PanelContext& ctx, const std::vector<PanelRun>& runs);
 PanelPlot vortexSnapshotPanel(const PanelContext& ctx);
+// [sweep] metric = "mean_forward_speed": u_mean = (x_c(t_end) − x_c(0)) / t_end, m/s, the
+// cylinder's mean speed along +x over the whole run (T = t_end, s)
+std::vector<std::string> vortexMetricColumns();
+std::vector<double> evaluateVortexMetric(const scene::SceneSpec& spec);
 }  // namespace ambient::study

@@ -17,6 +17,7 @@ void registerVortex() {
   s.check_events = scene::checkVortexEvents;
   s.follow_hint = "\"all\" or \"cylinder\"";
   s.follow = scene::readVortexFollow;
+  s.sweep_metrics = {"mean_forward_speed"};  // of the cylinder over the run (vortex_metric.cpp)
   s.read = [](scene::Section& top, scene::SceneSpec& spec) {
     spec.model = sim::VortexSystemSpec{};
     scene::readVortexSystem(top, spec);
@@ -28,6 +29,8 @@ void registerVortex() {
   e.perturb = study::vortexPerturbing();
   e.paths_panel = study::vortexPathsPanel;
   e.snapshot_panel = study::vortexSnapshotPanel;
+  e.metric_columns = [](const scene::SceneSpec&) { return study::vortexMetricColumns(); };
+  e.metric = study::evaluateVortexMetric;
   study::registerSystemOf<study::VortexTraits>(std::move(e));
 }
 
