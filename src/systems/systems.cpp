@@ -6,6 +6,7 @@ namespace ambient::systems {
 void registerAll() {
   registerBeanie();
   registerVortex();
+  registerSleigh();
 }
 
 namespace {

@@ -6,6 +6,7 @@ namespace ambient::systems {
 
 void registerBeanie();
 void registerVortex();
+void registerSleigh();
 
 // every system of src/systems/, in order; called once at start-up (systems.cpp)
 void registerAll();

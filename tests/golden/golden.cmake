@@ -44,3 +44,7 @@ ambient_golden(NAME fig4_2_entrainment SCENE fig4_2_entrainment.toml SIZE 900x38
 # flow fields: normalized arrows around the cylinder, vortices by sign, trails
 ambient_golden(NAME fig5_3_ejection_flow SCENE fig5_3_ejection_flow.toml SIZE 900x340)
 ambient_golden(NAME fig5_4_impact_t7 SCENE fig5_4_impact_flow.toml AT 7 SIZE 480x270)
+
+# the third system, src/systems/sleigh/: its own layers (track, sleigh) after its push, and its figure
+ambient_golden(NAME sleigh_t8 SCENE sleigh.toml AT 8 SIZE 480x270)
+ambient_golden(NAME sleigh_figure SCENE sleigh.toml SIZE 640x400)
