@@ -8,7 +8,7 @@ list(TRANSFORM core_sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 add_library(ambient_session_core STATIC ${core_sources})
 target_include_directories(ambient_session_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 ambient_warnings(ambient_session_core)
-target_link_libraries(ambient_session_core PUBLIC ambient_study ambient_viz ambient_scene ambient_sim Threads::Threads)
+target_link_libraries(ambient_session_core PUBLIC ambient_systems ambient_study ambient_viz ambient_scene ambient_sim Threads::Threads)
 set(AMBIENT_SESSION_CORE_SOURCES ${core_sources} CACHE INTERNAL "the session core's sources (include check)")
 
 # the view: panels, widget rectangles, ImGui, the off-screen picture, the MP4 export; no
