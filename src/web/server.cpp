@@ -23,8 +23,9 @@ namespace asio = boost::asio;
 using tcp = asio::ip::tcp;
 using Clock = std::chrono::steady_clock;
 
-// s the shutdown waits for the connections to close before it stops the network thread
-constexpr int kCloseGrace_s = 2;
+// how long the shutdown waits for the connections to close before it stops the network thread:
+// short, because SIGTERM must end serve within a second even when a peer stopped reading
+constexpr std::chrono::milliseconds kCloseGrace{300};
 
 // accepts connections while it lives; the hub's ConnectionTable lets each in, makes room for it
 // or refuses it (closed at once)
@@ -159,10 +160,10 @@ int runServer(const ServerOptions& o) {
     hub.connections().closeAll();
   });
   // a peer that never answers the close (it stopped reading) is not waited for past this
-  if (network_done.get_future().wait_for(std::chrono::seconds(kCloseGrace_s)) == std::future_status::ready) {
+  if (network_done.get_future().wait_for(kCloseGrace) == std::future_status::ready) {
     logLine("stopped: every connection closed");
   } else {
-    logLine("stopped with connections that did not close within " + std::to_string(kCloseGrace_s) + " s");
+    logLine("stopped with connections that did not close within " + std::to_string(kCloseGrace.count()) + " ms");
     io.stop();
   }
   network_thread.join();
