@@ -115,8 +115,8 @@ class EncodedSink : public FrameSink {
       while (std::optional<image::Image> frame = queue_.pop()) {
         if (cancelled_) return;
         if (av_frame_make_writable(yuv.get()) < 0) throw EncodeError("cannot reuse the video frame");
-        const uint8_t* src[1] = {frame->rgba.data()};
-        const int stride[1] = {frame->width * 4};
+        const uint8_t* src[4] = {frame->rgba.data(), nullptr, nullptr, nullptr};  // swscale reads 4 planes
+        const int stride[4] = {frame->width * 4, 0, 0, 0};
         sws_scale(scale_, src, stride, 0, frame->height, yuv->data, yuv->linesize);
         yuv->pts = pts++;
         mux_->send(yuv.get());

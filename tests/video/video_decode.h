@@ -44,8 +44,8 @@ inline Image toRgba(const AVFrame* f) {
                      AV_PIX_FMT_RGBA, SWS_BILINEAR, nullptr, nullptr, nullptr);
   const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
   sws_setColorspaceDetails(sws, bt709, 0, bt709, 1, 0, 1 << 16, 1 << 16);
-  uint8_t* dst[1] = {im.rgba.data()};
-  const int stride[1] = {f->width * 4};
+  uint8_t* dst[4] = {im.rgba.data(), nullptr, nullptr, nullptr};  // swscale reads 4 planes
+  const int stride[4] = {f->width * 4, 0, 0, 0};
   sws_scale(sws, f->data, f->linesize, 0, f->height, dst, stride);
   sws_freeContext(sws);
   return im;
