@@ -32,14 +32,14 @@ constexpr long kMaxFrames = 100'000;
 constexpr long kMaxSweepPoints = 10'000;
 // runs of one figure panel's family ('values')
 constexpr long kMaxFamilyRuns = 1'000;
-// point vortices: each step costs (vortices)² interactions, so a few thousand keep a step (and
-// so the reaction to a stop request) well under a second: initial [[vortex]] entries, and
+// point sources of an N-body system: each step costs N² interactions, so a few thousand keep a
+// step (and so the reaction to a stop request) well under a second: initial entries, and
 // ejections (count, or schedule entries), each of which adds a pair
 constexpr long kMaxInitialVortices = 2'000;
 constexpr int kMaxEjections = 2'000;
 // [[event]] entries of one scene (each force switch restarts the integrator twice)
 constexpr long kMaxEvents = 10'000;
-// rows of one `ambient simulate` table (about 2 GB of CSV for a two-beanie scene)
+// rows of one `ambient simulate` table (about 2 GB of CSV for a two-agent scene)
 constexpr long kMaxCsvRows = 10'000'000;
 
 }  // namespace ambient::scene

@@ -33,8 +33,8 @@ inline constexpr double kNoMax = std::numeric_limits<double>::infinity();
 
 class Section {
  public:
-  // `dotted` is the --set style path ("platform", "beanie.2"), `label` how errors name it
-  // ("[platform]", "[[beanie]] 2").
+  // `dotted` is the --set style path ("platform", "agent.2"), `label` how errors name it
+  // ("[platform]", "[[agent]] 2").
   Section(std::shared_ptr<const SourceInfo> src, const toml::table* table, std::string dotted,
           std::string label);
 
@@ -55,7 +55,7 @@ class Section {
                               Range range = Range::Any, double max = kNoMax);
   std::vector<std::string> texts(const std::string& key);
   Rgba color(const std::string& key, Rgba fallback);
-  // a sub-table, or an array of tables ([[beanie]]), numbered from 1 in errors
+  // a sub-table, or an array of tables ([[agent]]), numbered from 1 in errors
   Section table(const std::string& key);
   std::vector<Section> tables(const std::string& key);
 
